@@ -1,0 +1,30 @@
+/*
+ * cli.h -- the `gallop` subcommands and what they share: option parsing
+ * helpers, reading a model with a clear error, and CSV output with a
+ * provenance file beside it.
+ */
+#ifndef GALLOP_CLI_H
+#define GALLOP_CLI_H
+
+#include <stdio.h>
+
+#include "../model/model.h"
+
+int cmd_check(int argc, char **argv);
+int cmd_static(int argc, char **argv);
+
+/* Read a model or print the reader's message and return NULL. */
+gallop_model *cli_read_model(const char *path);
+
+/* Open FILE for CSV output and write FILE.meta recording the command line,
+ * the model and the library versions.  NULL (with a message) on failure. */
+FILE *cli_csv_open(const char *path, const char *header, int argc, char **argv);
+
+/* Parse a double / int option value or exit with a message naming it. */
+double cli_double(const char *opt, const char *val);
+int cli_int(const char *opt, const char *val);
+
+/* Whether progress lines should be drawn (stderr is a terminal). */
+int cli_progress_enabled(void);
+
+#endif

@@ -1,0 +1,77 @@
+/*
+ * cli_common.c -- helpers shared by the subcommands.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include "cli.h"
+
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <sundials/sundials_version.h>
+
+gallop_model *cli_read_model(const char *path)
+{
+  char err[1024];
+  gallop_model *m = model_read(path, err, sizeof err);
+  if (!m) fprintf(stderr, "gallop: %s\n", err);
+  return m;
+}
+
+FILE *cli_csv_open(const char *path, const char *header, int argc, char **argv)
+{
+  FILE *f = fopen(path, "w");
+  if (!f) {
+    fprintf(stderr, "gallop: cannot write %s: %s\n", path, strerror(errno));
+    return NULL;
+  }
+  fprintf(f, "%s\n", header);
+  char meta[4096];
+  snprintf(meta, sizeof meta, "%s.meta", path);
+  FILE *g = fopen(meta, "w");
+  if (g) {
+    char ver[64] = "?";
+    SUNDIALSGetVersion(ver, sizeof ver);
+    time_t now = time(NULL);
+    char when[64];
+    strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", gmtime(&now));
+    fprintf(g, "file = %s\ncommand =", path);
+    for (int i = 0; i < argc; i++) fprintf(g, " %s", argv[i]);
+    fprintf(g, "\nwritten = %s\nsundials = %s\n", when, ver);
+    fclose(g);
+  }
+  return f;
+}
+
+double cli_double(const char *opt, const char *val)
+{
+  char *end;
+  if (!val) { fprintf(stderr, "gallop: option %s needs a value\n", opt); exit(2); }
+  errno = 0;
+  const double v = strtod(val, &end);
+  if (errno || end == val || *end) {
+    fprintf(stderr, "gallop: option %s: '%s' is not a number\n", opt, val);
+    exit(2);
+  }
+  return v;
+}
+
+int cli_int(const char *opt, const char *val)
+{
+  char *end;
+  if (!val) { fprintf(stderr, "gallop: option %s needs a value\n", opt); exit(2); }
+  errno = 0;
+  const long v = strtol(val, &end, 10);
+  if (errno || end == val || *end || v < -1000000000L || v > 1000000000L) {
+    fprintf(stderr, "gallop: option %s: '%s' is not an integer\n", opt, val);
+    exit(2);
+  }
+  return (int)v;
+}
+
+int cli_progress_enabled(void)
+{
+  return isatty(STDERR_FILENO);
+}

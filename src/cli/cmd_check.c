@@ -1,0 +1,75 @@
+/*
+ * cmd_check.c -- `gallop check MODEL`: validate and print what the model
+ * implies before anything is solved.
+ */
+#include <math.h>
+#include <stdio.h>
+
+#include "../core/so3.h"
+#include "../model/irvine.h"
+#include "../system/system.h"
+#include "cli.h"
+
+int cmd_check(int argc, char **argv)
+{
+  if (argc != 3) {
+    fprintf(stderr, "usage: gallop check MODEL\n");
+    return 2;
+  }
+  gallop_model *m = cli_read_model(argv[2]);
+  if (!m) return 1;
+  char err[512];
+  gallop_system *s = system_create(m, err, sizeof err);
+  if (!s) {
+    fprintf(stderr, "gallop: %s\n", err);
+    model_free(m);
+    return 1;
+  }
+  double length = 0.0;
+  for (int e = 0; e < m->nelem; e++) {
+    const double *a = m->X + 3 * m->elem[2 * e], *b = m->X + 3 * m->elem[2 * e + 1];
+    const double d[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    length += vec3_norm(d);
+  }
+  printf("model = %s\n", m->path);
+  printf("title = %s\n", m->title ? m->title : "");
+  printf("nodes = %d\n", m->nnodes);
+  printf("beam_elements = %d\n", m->nelem);
+  printf("aero_elements = %d\n", m->naero);
+  printf("free_dofs = %d\n", s->nq);
+  printf("jacobian_nonzeros = %ld\n", (long)s->nnz);
+  printf("reference_length = %.6f m\n", length);
+  printf("total_mass = %.6g kg\n", m->mass * length);
+  if (m->is_cable) {
+    const double g = vec3_norm(m->gravity), w = m->mass * g;
+    const double lam2 = irvine_lambda2(m->span, w, m->H, m->EA);
+    printf("span = %.6g m\n", m->span);
+    printf("reference = %s\n", m->prestressed ? "prestressed" : "stress-free");
+    printf("ends = %s\n", m->clamped ? "clamped" : "pinned");
+    printf("horizontal_tension = %.6g N\n", m->H);
+    printf("sag = %.6f m\n", m->sag);
+    printf("sag_ratio = 1/%.4g\n", m->span / m->sag);
+    printf("cable_length = %.6f m\n", catenary_length(m->span, w, m->H));
+    printf("irvine_lambda2 = %.6g\n", lam2);
+    printf("irvine_lambda2_over_4pi2 = %.6g\n", lam2 / (4.0 * M_PI * M_PI));
+    for (int n = 1; n <= 3; n++)
+      printf("irvine_out_of_plane_%d = %.6g Hz\n", n, irvine_out_of_plane_hz(n, m->span, m->H, m->mass));
+    for (int n = 1; n <= 3; n++)
+      printf("irvine_in_plane_antisymmetric_%d = %.6g Hz\n", n,
+             irvine_antisymmetric_hz(n, m->span, m->H, m->mass));
+    for (int n = 1; n <= 3; n++)
+      printf("irvine_in_plane_symmetric_%d = %.6g Hz\n", n,
+             irvine_symmetric_hz(n, m->span, m->H, m->mass, lam2));
+  }
+  if (m->has_aero) {
+    printf("aero_table = %s\n", m->table_path);
+    printf("aero_moment = %s\n", m->aero_moment ? "on" : "off");
+    printf("ice_eccentricity = %.6g m\n", m->ice_e);
+    printf("ice_angle = %.6g deg\n", m->ice_angle);
+  }
+  printf("wind_speed = %.6g m/s\n", m->wind_speed);
+  printf("valid = yes\n");
+  system_free(s);
+  model_free(m);
+  return 0;
+}

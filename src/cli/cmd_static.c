@@ -1,0 +1,141 @@
+/*
+ * cmd_static.c -- `gallop static MODEL`: static equilibrium, its summary,
+ * the nodal CSV, and the finite-difference check of the Jacobians.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../analysis/cable_measures.h"
+#include "../analysis/static_solve.h"
+#include "../system/jacobian_check.h"
+#include "cli.h"
+
+/* Tolerance on the relative FD error that --check-jacobian calls a pass. */
+#define JACOBIAN_TOL 1e-6
+
+static int write_nodes(const char *path, const gallop_system *s, const double *q, int argc, char **argv)
+{
+  FILE *f = cli_csv_open(path, "node,x0,y0,z0,ux,uy,uz,rx,ry,rz", argc, argv);
+  if (!f) return 1;
+  for (int i = 0; i < s->nnodes; i++) {
+    double u[3], rv[3];
+    const double *X = s->model->X + 3 * i;
+    system_node_motion(s, q, i, u, rv);
+    fprintf(f, "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", i, X[0], X[1], X[2],
+            u[0], u[1], u[2], rv[0], rv[1], rv[2]);
+  }
+  return fclose(f) != 0;
+}
+
+/* A reproducible state near q: random translations (1 % of the element
+ * length), rotations (0.05 rad) and velocities (0.5 m/s, 0.05 rad/s). */
+static void perturbed_state(const gallop_system *s, const double *q, double *qp, double *qd)
+{
+  const double L = system_length_scale(s);
+  unsigned long x = 12345;
+  for (int i = 0; i < s->nq; i++) {
+    x = x * 6364136223846793005UL + 1442695040888963407UL;
+    const double r1 = ((x >> 11) * (1.0 / 9007199254740992.0)) - 0.5;
+    x = x * 6364136223846793005UL + 1442695040888963407UL;
+    const double r2 = ((x >> 11) * (1.0 / 9007199254740992.0)) - 0.5;
+    const int t = system_is_translation(s, i);
+    qp[i] = q[i] + (t ? 0.02 * L : 0.1) * r1;
+    qd[i] = t ? 1.0 * r2 : 0.1 * r2;
+  }
+}
+
+static int check_jacobian(gallop_system *s, const double *q, double W)
+{
+  double *qp = malloc((size_t)s->nq * sizeof *qp), *qd = malloc((size_t)s->nq * sizeof *qd);
+  if (!qp || !qd) { free(qp); free(qd); return 1; }
+  perturbed_state(s, q, qp, qd);
+  jacobian_check_result res;
+  gallop_params p = { W, 1.0 };
+  const int rc = system_check_jacobian(s, qp, qd, p, 1e-6, &res);
+  if (rc) {
+    fprintf(stderr, "gallop: the assembly failed during the Jacobian check (code %d)\n", rc);
+    free(qp); free(qd);
+    return 1;
+  }
+  char rowname[64], colname[64];
+  system_dof_name(s, res.worst_K_row, rowname, sizeof rowname);
+  system_dof_name(s, res.worst_K_col, colname, sizeof colname);
+  printf("jacobian_check_state = equilibrium + reproducible random perturbation, W = %g m/s\n", W);
+  printf("jacobian_error_dF_dq = %.3e (worst: row %s, column %s)\n", res.err_K, rowname, colname);
+  system_dof_name(s, res.worst_C_row, rowname, sizeof rowname);
+  system_dof_name(s, res.worst_C_col, colname, sizeof colname);
+  printf("jacobian_error_dF_dqdot = %.3e (worst: row %s, column %s)\n", res.err_C, rowname, colname);
+  printf("jacobian_error_dF_dW = %.3e\n", res.err_W);
+  const int ok = res.err_K < JACOBIAN_TOL && res.err_C < JACOBIAN_TOL && res.err_W < JACOBIAN_TOL;
+  printf("jacobian_check = %s (tolerance %.0e)\n", ok ? "passed" : "FAILED", JACOBIAN_TOL);
+  free(qp);
+  free(qd);
+  return ok ? 0 : 1;
+}
+
+int cmd_static(int argc, char **argv)
+{
+  const char *model_path = NULL, *nodes_path = NULL;
+  int check = 0, steps = -1;
+  double W = NAN;
+  for (int i = 2; i < argc; i++) {
+    if (!strcmp(argv[i], "--nodes") && i + 1 < argc) nodes_path = argv[++i];
+    else if (!strcmp(argv[i], "--wind")) { W = cli_double("--wind", i + 1 < argc ? argv[i + 1] : NULL); i++; }
+    else if (!strcmp(argv[i], "--steps")) { steps = cli_int("--steps", i + 1 < argc ? argv[i + 1] : NULL); i++; }
+    else if (!strcmp(argv[i], "--check-jacobian")) check = 1;
+    else if (argv[i][0] == '-') { fprintf(stderr, "gallop static: unknown option '%s'\n", argv[i]); return 2; }
+    else if (!model_path) model_path = argv[i];
+    else { fprintf(stderr, "gallop static: unexpected argument '%s'\n", argv[i]); return 2; }
+  }
+  if (!model_path) {
+    fprintf(stderr, "usage: gallop static MODEL [--nodes FILE] [--wind W] [--steps N] [--check-jacobian]\n");
+    return 2;
+  }
+  gallop_model *m = cli_read_model(model_path);
+  if (!m) return 1;
+  if (isnan(W)) W = m->wind_speed;
+  char err[512];
+  gallop_system *s = system_create(m, err, sizeof err);
+  if (!s) { fprintf(stderr, "gallop: %s\n", err); model_free(m); return 1; }
+
+  static_options opt;
+  static_options_default(&opt);
+  opt.steps = steps > 0 ? steps : m->static_steps;
+  double *q = calloc((size_t)s->nq, sizeof *q);
+  static_result res;
+  const int rc = static_solve(s, q, W, &opt, &res);
+  printf("model = %s\n", m->path);
+  printf("converged = %s\n", rc == 0 ? "yes" : "no");
+  printf("wind_speed = %.6g m/s\n", W);
+  printf("load_factor = %.6g\n", res.lambda);
+  printf("newton_iterations = %ld\n", res.newton_iters);
+  printf("kinsol_solves = %d\n", res.solves);
+  printf("scaled_residual = %.3e\n", res.fnorm);
+  if (rc) fprintf(stderr, "gallop static: %s\n", res.message);
+
+  cable_summary cs;
+  cable_summarize(s, q, &cs);
+  printf("sag = %.6f m\n", cs.sag);
+  printf("horizontal_tension = %.6f N\n", cs.horizontal_tension);
+  printf("max_tension = %.6f N\n", cs.max_tension);
+  printf("min_tension = %.6f N\n", cs.min_tension);
+  if (m->is_cable || m->has_aero) {
+    printf("midspan_swing = %.6f deg\n", cable_swing_deg(s, q, cs.midspan_node));
+    printf("midspan_twist = %.6f deg\n", cable_twist_deg(s, q, cs.midspan_node));
+  }
+  {
+    const int tip = m->nnodes - 1;
+    double u[3], rv[3];
+    system_node_motion(s, q, tip, u, rv);
+    printf("last_node_displacement = %.9g %.9g %.9g m\n", u[0], u[1], u[2]);
+  }
+  int out = rc ? 1 : 0;
+  if (nodes_path && write_nodes(nodes_path, s, q, argc, argv)) out = 1;
+  if (check && check_jacobian(s, q, W)) out = 1;
+  free(q);
+  system_free(s);
+  model_free(m);
+  return out;
+}

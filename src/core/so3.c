@@ -1,0 +1,152 @@
+/*
+ * so3.c -- rotations in 3D (see so3.h for the conventions).
+ *
+ * The coefficient functions of exp, T and T^-1 lose accuracy as the angle goes
+ * to zero; below a small angle their Taylor series are used instead.
+ */
+#include "so3.h"
+
+#include <math.h>
+
+void so3_skew(const double w[3], double S[9])
+{
+  S[0] = 0.0;   S[1] = -w[2]; S[2] = w[1];
+  S[3] = w[2];  S[4] = 0.0;   S[5] = -w[0];
+  S[6] = -w[1]; S[7] = w[0];  S[8] = 0.0;
+}
+
+/* A = I + a [w]x + b [w]x^2, the form shared by exp, T and T^-1. */
+static void so3_series(const double w[3], double a, double b, double A[9])
+{
+  double S[9], S2[9];
+  so3_skew(w, S);
+  mat3_mul(S, S, S2);
+  for (int i = 0; i < 9; i++) A[i] = a * S[i] + b * S2[i];
+  A[0] += 1.0; A[4] += 1.0; A[8] += 1.0;
+}
+
+void so3_exp(const double theta[3], double R[9])
+{
+  const double t = vec3_norm(theta), t2 = t * t;
+  double a, b;
+  if (t < 1e-4) {
+    a = 1.0 - t2 / 6.0;
+    b = 0.5 - t2 / 24.0;
+  } else {
+    a = sin(t) / t;
+    b = (1.0 - cos(t)) / t2;
+  }
+  so3_series(theta, a, b, R);
+}
+
+void so3_log(const double R[9], double theta[3])
+{
+  double c = 0.5 * (R[0] + R[4] + R[8] - 1.0);
+  if (c > 1.0) c = 1.0;
+  if (c < -1.0) c = -1.0;
+  const double t = acos(c);
+  /* 2 sin(t) * axis = vee(R - R^T) */
+  const double v[3] = { R[7] - R[5], R[2] - R[6], R[3] - R[1] };
+  if (t < 1e-4) {
+    const double f = 0.5 * (1.0 + t * t / 6.0);
+    for (int i = 0; i < 3; i++) theta[i] = f * v[i];
+    return;
+  }
+  if (t < M_PI - 1e-3) {
+    const double f = 0.5 * t / sin(t);
+    for (int i = 0; i < 3; i++) theta[i] = f * v[i];
+    return;
+  }
+  /* Near pi the antisymmetric part vanishes: take the axis from the symmetric
+   * part, (R + R^T)/2 = cos t I + (1 - cos t) n n^T, and its sign from v. */
+  const double oc = 1.0 - c;
+  int k = 0;
+  for (int i = 1; i < 3; i++)
+    if (R[4 * i] > R[4 * k]) k = i;
+  double n[3];
+  n[k] = sqrt(fmax((R[4 * k] - c) / oc, 0.0));
+  for (int i = 0; i < 3; i++)
+    if (i != k) n[i] = 0.5 * (R[3 * i + k] + R[3 * k + i]) / (oc * n[k]);
+  if (vec3_dot(n, v) < 0.0)
+    for (int i = 0; i < 3; i++) n[i] = -n[i];
+  const double nn = vec3_norm(n);
+  for (int i = 0; i < 3; i++) theta[i] = t * n[i] / nn;
+}
+
+void so3_tangent(const double theta[3], double T[9])
+{
+  const double t = vec3_norm(theta), t2 = t * t;
+  double a, b;
+  if (t < 1e-4) {
+    a = 0.5 - t2 / 24.0;
+    b = 1.0 / 6.0 - t2 / 120.0;
+  } else {
+    a = (1.0 - cos(t)) / t2;
+    b = (t - sin(t)) / (t2 * t);
+  }
+  so3_series(theta, a, b, T);
+}
+
+void so3_tangent_inv(const double theta[3], double Tinv[9])
+{
+  const double t = vec3_norm(theta), t2 = t * t;
+  double b;
+  if (t < 1e-4)
+    b = 1.0 / 12.0 + t2 / 720.0;
+  else
+    b = (1.0 - 0.5 * t / tan(0.5 * t)) / t2;
+  so3_series(theta, -0.5, b, Tinv);
+}
+
+void mat3_mul(const double A[9], const double B[9], double C[9])
+{
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      C[3 * i + j] = A[3 * i] * B[j] + A[3 * i + 1] * B[3 + j] + A[3 * i + 2] * B[6 + j];
+}
+
+void mat3_tmul(const double A[9], const double B[9], double C[9])
+{
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      C[3 * i + j] = A[i] * B[j] + A[3 + i] * B[3 + j] + A[6 + i] * B[6 + j];
+}
+
+void mat3_mult(const double A[9], const double B[9], double C[9])
+{
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      C[3 * i + j] = A[3 * i] * B[3 * j] + A[3 * i + 1] * B[3 * j + 1] + A[3 * i + 2] * B[3 * j + 2];
+}
+
+void mat3_vec(const double A[9], const double v[3], double w[3])
+{
+  for (int i = 0; i < 3; i++) w[i] = A[3 * i] * v[0] + A[3 * i + 1] * v[1] + A[3 * i + 2] * v[2];
+}
+
+void mat3_tvec(const double A[9], const double v[3], double w[3])
+{
+  for (int i = 0; i < 3; i++) w[i] = A[i] * v[0] + A[3 + i] * v[1] + A[6 + i] * v[2];
+}
+
+void mat3_identity(double A[9])
+{
+  for (int i = 0; i < 9; i++) A[i] = (i % 4 == 0) ? 1.0 : 0.0;
+}
+
+void vec3_cross(const double a[3], const double b[3], double c[3])
+{
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+double vec3_dot(const double a[3], const double b[3])
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+double vec3_norm(const double a[3])
+{
+  return sqrt(vec3_dot(a, a));
+}

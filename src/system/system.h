@@ -1,0 +1,98 @@
+/*
+ * system.h -- the discretized cable: DOF map, the fixed sparsity pattern and
+ * the one assembly of the generalized forces and their Jacobians that every
+ * analysis (statics, continuation, stability, dynamics) is built on.
+ *
+ * State.  q holds the free DOFs, node by node in ascending order, each node's
+ * free components among [ux uy uz rx ry rz].  The rotation part of a node is
+ * a rotation vector theta relative to the node's base rotation Rb:
+ *     R = exp([theta]x) Rb,
+ * Rb = I at the start; statics folds theta into Rb after each converged load
+ * step (system_rebase), so that total rotations beyond pi are reachable.
+ * qd holds the rates of q (translational velocities, rotation-vector rates).
+ *
+ * The forces.
+ *     F(q, qd; W, lambda) = f_int(q) - lambda f_grav - lambda f_dead
+ *                           - lambda f_ecc(q) - f_aero(q, qd; W) + C qd
+ * (rows work-conjugate to displacements and spins), with the Jacobians
+ *     K = dF/dq,  C_tot = dF/dqd,  F_W = dF/dW
+ * in one CSC pattern (nq x nq, every diagonal entry stored, row indices
+ * sorted in each column), fixed once per model.  The rotational columns of K
+ * are the spin-form element tangents times T(theta).
+ */
+#ifndef GALLOP_SYSTEM_H
+#define GALLOP_SYSTEM_H
+
+#include <sundials/sundials_types.h>
+#include "../model/model.h"
+
+typedef struct {
+  double W;       /* wind speed, m/s                                        */
+  double lambda;  /* load factor on gravity, eccentricity and dead loads     */
+} gallop_params;
+
+typedef struct {
+  const gallop_model *model;
+  int nnodes, nq, nt;
+  int *eq;                  /* 6*nnodes: index in q, or -1 where restrained   */
+  int *tdof;                /* nt: indices in q of the translational DOFs     */
+  unsigned char *is_trans;  /* nq: 1 where q[i] is a translation              */
+  double *node_mass;        /* nnodes: lumped translational mass, kg          */
+  double *trib;             /* nnodes: tributary reference length, m          */
+  double *Rb;               /* 9*nnodes: base rotations                       */
+
+  /* CSC pattern shared by K and C_tot. */
+  sunindextype nnz;
+  sunindextype *colptr;     /* nq + 1 */
+  sunindextype *rowind;     /* nnz    */
+  int *diag;                /* nq: position of each diagonal entry in the values */
+
+  int *beam_slot;           /* 144 per beam element: value index, -1 if restrained */
+  int *aero_slot;           /* 324 per aero element                           */
+
+  /* Rayleigh damping C = a M + b K0 (K0: values in the pattern), if set. */
+  double ray_a, ray_b;
+  double *K0;
+
+  /* scratch, so that the assembly allocates nothing */
+  double *xnode;            /* 3*nnodes current positions  */
+  double *Rnode;            /* 9*nnodes current rotations  */
+  double *Tnode;            /* 9*nnodes T(theta)           */
+  double *vnode;            /* 3*nnodes translational rates */
+} gallop_system;
+
+gallop_system *system_create(const gallop_model *m, char *err, size_t errlen);
+void system_free(gallop_system *s);
+
+/*
+ * The one assembly.  r (nq) receives F; K, C (nnz values each) and FW (nq)
+ * receive the Jacobians when not NULL.  qd may be NULL (at rest).
+ * Returns 0, or 1 if an element reports a local rotation near pi, or 2 if a
+ * nodal rotation vector gets close to pi (|theta| > 0.9 pi; rebase first).
+ */
+int system_forces(gallop_system *s, const double *q, const double *qd,
+                  gallop_params p, double *r, double *K, double *C, double *FW);
+
+/* Current position x (3) and rotation R (9) of a node. */
+void system_node_state(const gallop_system *s, const double *q, int node,
+                       double x[3], double R[9]);
+
+/* Displacement u (3) and total rotation vector log(R) (3) of a node. */
+void system_node_motion(const gallop_system *s, const double *q, int node,
+                        double u[3], double rv[3]);
+
+/* Fold each node's theta into its base rotation and zero theta in q. */
+void system_rebase(gallop_system *s, double *q);
+
+/* Axial force of every beam element (nelem entries), N. */
+void system_axial_forces(gallop_system *s, const double *q, double *N);
+
+/* The largest |component| of an nq-vector over the translational and over
+ * the rotational DOFs separately (for scaling). */
+void system_split_norms(const gallop_system *s, const double *v,
+                        double *trans, double *rot);
+
+/* Is DOF i of q a translation? */
+int system_is_translation(const gallop_system *s, int i);
+
+#endif

@@ -1,0 +1,197 @@
+/*
+ * system_create.c -- DOF map, lumped masses and the fixed CSC sparsity
+ * pattern of the model, built once.
+ *
+ * Two nodes are coupled when a beam element or an aerodynamic element
+ * contains both.  Column j (a DOF of node n) then holds every free DOF of the
+ * nodes coupled to n; since DOFs are numbered node by node, walking the
+ * sorted node neighbours gives sorted row indices for free.
+ */
+#include "system.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../core/so3.h"
+
+/* Sorted, unique neighbour lists (each node is its own neighbour). */
+typedef struct {
+  int *start;   /* nnodes + 1 */
+  int *list;
+} node_graph;
+
+static int cmp_int(const void *a, const void *b)
+{
+  const int x = *(const int *)a, y = *(const int *)b;
+  return (x > y) - (x < y);
+}
+
+static int graph_build(const gallop_model *m, node_graph *g)
+{
+  const int n = m->nnodes;
+  /* Upper bound of pairs: every element couples each of its nodes to all. */
+  int *cnt = calloc((size_t)n + 1, sizeof *cnt);
+  if (!cnt) return 1;
+  for (int i = 0; i < n; i++) cnt[i] = 1;
+  for (int e = 0; e < m->nelem; e++) {
+    cnt[m->elem[2 * e]] += 1;
+    cnt[m->elem[2 * e + 1]] += 1;
+  }
+  for (int e = 0; e < m->naero; e++)
+    for (int k = 0; k < 3; k++) cnt[m->aero_elem[3 * e + k]] += 2;
+  g->start = malloc(((size_t)n + 1) * sizeof *g->start);
+  if (!g->start) { free(cnt); return 1; }
+  g->start[0] = 0;
+  for (int i = 0; i < n; i++) g->start[i + 1] = g->start[i] + cnt[i];
+  g->list = malloc((size_t)g->start[n] * sizeof *g->list);
+  if (!g->list) { free(cnt); free(g->start); return 1; }
+  for (int i = 0; i < n; i++) { cnt[i] = g->start[i]; g->list[cnt[i]++] = i; }
+  for (int e = 0; e < m->nelem; e++) {
+    const int a = m->elem[2 * e], b = m->elem[2 * e + 1];
+    g->list[cnt[a]++] = b;
+    g->list[cnt[b]++] = a;
+  }
+  for (int e = 0; e < m->naero; e++)
+    for (int k = 0; k < 3; k++)
+      for (int l = 0; l < 3; l++)
+        if (l != k) {
+          const int a = m->aero_elem[3 * e + k];
+          g->list[cnt[a]++] = m->aero_elem[3 * e + l];
+        }
+  /* sort and compact each list in place */
+  int w = 0;
+  for (int i = 0; i < n; i++) {
+    const int b = g->start[i], len = cnt[i] - b;
+    qsort(g->list + b, (size_t)len, sizeof(int), cmp_int);
+    const int s0 = w;
+    for (int k = 0; k < len; k++)
+      if (k == 0 || g->list[b + k] != g->list[b + k - 1]) g->list[w++] = g->list[b + k];
+    g->start[i] = s0;
+  }
+  g->start[n] = w;
+  free(cnt);
+  return 0;
+}
+
+/* Position of (row, col) in the values, or -1 when either DOF is restrained. */
+static int slot_of(const gallop_system *s, int row, int col)
+{
+  if (row < 0 || col < 0) return -1;
+  sunindextype lo = s->colptr[col], hi = s->colptr[col + 1] - 1;
+  while (lo <= hi) {
+    const sunindextype mid = (lo + hi) / 2;
+    if (s->rowind[mid] == row) return (int)mid;
+    if (s->rowind[mid] < row) lo = mid + 1; else hi = mid - 1;
+  }
+  return -1; /* not reached for coupled DOFs */
+}
+
+/* Slot table of an element with nn nodes: (6 nn)^2 entries, row-major. */
+static void element_slots(const gallop_system *s, const int *nodes, int nn, int *slots)
+{
+  const int nd = 6 * nn;
+  for (int a = 0; a < nd; a++)
+    for (int b = 0; b < nd; b++) {
+      const int r = s->eq[6 * nodes[a / 6] + a % 6];
+      const int c = s->eq[6 * nodes[b / 6] + b % 6];
+      slots[a * nd + b] = slot_of(s, r, c);
+    }
+}
+
+gallop_system *system_create(const gallop_model *m, char *err, size_t errlen)
+{
+  gallop_system *s = calloc(1, sizeof *s);
+  node_graph g = { 0 };
+  if (!s) goto oom;
+  s->model = m;
+  s->nnodes = m->nnodes;
+  const int n = m->nnodes;
+
+  s->eq = malloc(6 * (size_t)n * sizeof *s->eq);
+  if (!s->eq) goto oom;
+  for (int i = 0; i < 6 * n; i++) s->eq[i] = m->fixed[i] ? -1 : s->nq++;
+  if (s->nq == 0) {
+    snprintf(err, errlen, "%s: every degree of freedom is restrained: nothing to solve", m->path);
+    system_free(s);
+    return NULL;
+  }
+  s->tdof = malloc((size_t)s->nq * sizeof *s->tdof);
+  s->is_trans = calloc((size_t)s->nq, 1);
+  if (!s->tdof || !s->is_trans) goto oom;
+  for (int i = 0; i < 6 * n; i++)
+    if (s->eq[i] >= 0 && i % 6 < 3) { s->tdof[s->nt++] = s->eq[i]; s->is_trans[s->eq[i]] = 1; }
+
+  s->trib = malloc((size_t)n * sizeof *s->trib);
+  s->node_mass = malloc((size_t)n * sizeof *s->node_mass);
+  s->Rb = malloc(9 * (size_t)n * sizeof *s->Rb);
+  s->xnode = malloc(3 * (size_t)n * sizeof *s->xnode);
+  s->Rnode = malloc(9 * (size_t)n * sizeof *s->Rnode);
+  s->Tnode = malloc(9 * (size_t)n * sizeof *s->Tnode);
+  s->vnode = malloc(3 * (size_t)n * sizeof *s->vnode);
+  if (!s->trib || !s->node_mass || !s->Rb || !s->xnode || !s->Rnode || !s->Tnode || !s->vnode)
+    goto oom;
+  model_tributary_lengths(m, s->trib);
+  for (int i = 0; i < n; i++) {
+    s->node_mass[i] = m->mass * s->trib[i];
+    mat3_identity(s->Rb + 9 * i);
+  }
+
+  if (graph_build(m, &g)) goto oom;
+  s->colptr = malloc(((size_t)s->nq + 1) * sizeof *s->colptr);
+  s->diag = malloc((size_t)s->nq * sizeof *s->diag);
+  if (!s->colptr || !s->diag) goto oom;
+  /* count */
+  sunindextype nnz = 0;
+  s->colptr[0] = 0;
+  for (int i = 0, col = 0; i < n; i++) {
+    int rows = 0;
+    for (int k = g.start[i]; k < g.start[i + 1]; k++)
+      for (int d = 0; d < 6; d++) rows += s->eq[6 * g.list[k] + d] >= 0;
+    for (int d = 0; d < 6; d++)
+      if (s->eq[6 * i + d] >= 0) { nnz += rows; s->colptr[++col] = nnz; }
+  }
+  s->nnz = nnz;
+  s->rowind = malloc((size_t)nnz * sizeof *s->rowind);
+  if (!s->rowind) goto oom;
+  for (int i = 0; i < n; i++)
+    for (int d = 0; d < 6; d++) {
+      const int col = s->eq[6 * i + d];
+      if (col < 0) continue;
+      sunindextype p = s->colptr[col];
+      for (int k = g.start[i]; k < g.start[i + 1]; k++)
+        for (int dd = 0; dd < 6; dd++) {
+          const int row = s->eq[6 * g.list[k] + dd];
+          if (row < 0) continue;
+          if (row == col) s->diag[col] = (int)p;
+          s->rowind[p++] = row;
+        }
+    }
+  free(g.start);
+  free(g.list);
+  g.start = NULL;
+  g.list = NULL;
+
+  s->beam_slot = malloc(144 * (size_t)(m->nelem > 0 ? m->nelem : 1) * sizeof *s->beam_slot);
+  s->aero_slot = malloc(324 * (size_t)(m->naero > 0 ? m->naero : 1) * sizeof *s->aero_slot);
+  if (!s->beam_slot || !s->aero_slot) goto oom;
+  for (int e = 0; e < m->nelem; e++) element_slots(s, m->elem + 2 * e, 2, s->beam_slot + 144 * e);
+  for (int e = 0; e < m->naero; e++) element_slots(s, m->aero_elem + 3 * e, 3, s->aero_slot + 324 * e);
+  return s;
+
+oom:
+  free(g.start);
+  free(g.list);
+  snprintf(err, errlen, "out of memory while building the system of %s", m ? m->path : "?");
+  system_free(s);
+  return NULL;
+}
+
+void system_free(gallop_system *s)
+{
+  if (!s) return;
+  free(s->eq); free(s->tdof); free(s->is_trans); free(s->node_mass); free(s->trib); free(s->Rb);
+  free(s->colptr); free(s->rowind); free(s->diag); free(s->beam_slot); free(s->aero_slot);
+  free(s->K0); free(s->xnode); free(s->Rnode); free(s->Tnode); free(s->vnode);
+  free(s);
+}

@@ -1,0 +1,206 @@
+/*
+ * system_forces.c -- the one assembly of F(q, qd; W, lambda) and its
+ * Jacobians (see system.h).  Element physics lives in src/elements; this file
+ * only gathers nodal states, calls the elements, turns spin-form tangents
+ * into rotation-vector ones (right-multiplying rotational columns by T) and
+ * scatters into the fixed pattern.
+ */
+#include "system.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "../core/so3.h"
+#include "../elements/aero_element.h"
+#include "../elements/beam_corot.h"
+#include "../elements/eccentricity.h"
+
+/* Beyond this the rotation vector parametrization is near its singularity. */
+#define THETA_LIMIT (0.9 * M_PI)
+
+static void gather_nodes(gallop_system *s, const double *q, const double *qd, double *theta_max)
+{
+  const gallop_model *m = s->model;
+  *theta_max = 0.0;
+  for (int i = 0; i < s->nnodes; i++) {
+    double th[3];
+    for (int k = 0; k < 3; k++) {
+      const int iu = s->eq[6 * i + k], ir = s->eq[6 * i + 3 + k];
+      s->xnode[3 * i + k] = m->X[3 * i + k] + (iu >= 0 ? q[iu] : 0.0);
+      s->vnode[3 * i + k] = (qd && iu >= 0) ? qd[iu] : 0.0;
+      th[k] = ir >= 0 ? q[ir] : 0.0;
+    }
+    const double t = vec3_norm(th);
+    if (t > *theta_max) *theta_max = t;
+    double E[9];
+    so3_exp(th, E);
+    mat3_mul(E, s->Rb + 9 * i, s->Rnode + 9 * i);
+    so3_tangent(th, s->Tnode + 9 * i);
+  }
+}
+
+/* Ke (nd x nd, spin form) -> rotation-vector form, in place: the 3 rotational
+ * columns of each node are multiplied on the right by that node's T. */
+static void spin_to_theta_columns(double *Ke, int nd, const int *nodes, const double *Tnode)
+{
+  for (int a = 0; a < nd / 6; a++) {
+    const double *T = Tnode + 9 * nodes[a];
+    for (int row = 0; row < nd; row++) {
+      double *k = Ke + row * nd + 6 * a + 3;
+      const double k0 = k[0], k1 = k[1], k2 = k[2];
+      for (int j = 0; j < 3; j++) k[j] = k0 * T[j] + k1 * T[3 + j] + k2 * T[6 + j];
+    }
+  }
+}
+
+/* r[dofs of nodes] += sign * fe */
+static void scatter_vector(const gallop_system *s, const int *nodes, int nn, const double *fe,
+                           double sign, double *r)
+{
+  for (int a = 0; a < 6 * nn; a++) {
+    const int row = s->eq[6 * nodes[a / 6] + a % 6];
+    if (row >= 0) r[row] += sign * fe[a];
+  }
+}
+
+static void scatter_matrix(const int *slots, int nd, const double *Ke, double sign, double *K)
+{
+  for (int i = 0; i < nd * nd; i++)
+    if (slots[i] >= 0) K[slots[i]] += sign * Ke[i];
+}
+
+static void assemble_beams(gallop_system *s, double *r, double *K)
+{
+  const gallop_model *m = s->model;
+  const beam_section sec = { m->EA, m->EIy, m->EIz, m->GJ };
+  double f[12], Ke[144];
+  for (int e = 0; e < m->nelem; e++) {
+    const int *nd = m->elem + 2 * e;
+    beam_corot_eval(&sec, m->L0[e], m->E0 + 9 * e, s->xnode + 3 * nd[0], s->xnode + 3 * nd[1],
+                    s->Rnode + 9 * nd[0], s->Rnode + 9 * nd[1], f, K ? Ke : NULL, NULL);
+    scatter_vector(s, nd, 2, f, 1.0, r);
+    if (K) {
+      spin_to_theta_columns(Ke, 12, nd, s->Tnode);
+      scatter_matrix(s->beam_slot + 144 * e, 12, Ke, 1.0, K);
+    }
+  }
+}
+
+static void assemble_aero(gallop_system *s, double W, double *r, double *K, double *C, double *FW)
+{
+  const gallop_model *m = s->model;
+  const aero_params ap = { m->rho, m->D, m->aero_moment, m->table };
+  double X0[9], A0[9], x[9], v[9], R[27], f[18], Kq[324], Kv[162], fW[18];
+  for (int e = 0; e < m->naero; e++) {
+    const int *nd = m->aero_elem + 3 * e;
+    for (int a = 0; a < 3; a++) {
+      memcpy(X0 + 3 * a, m->X + 3 * nd[a], 3 * sizeof(double));
+      memcpy(A0 + 3 * a, m->A0 + 3 * nd[a], 3 * sizeof(double));
+      memcpy(x + 3 * a, s->xnode + 3 * nd[a], 3 * sizeof(double));
+      memcpy(v + 3 * a, s->vnode + 3 * nd[a], 3 * sizeof(double));
+      memcpy(R + 9 * a, s->Rnode + 9 * nd[a], 9 * sizeof(double));
+    }
+    aero_element_eval(&ap, X0, A0, x, v, R, W, m->wind_dir, f, K ? Kq : NULL, C ? Kv : NULL,
+                      FW ? fW : NULL);
+    scatter_vector(s, nd, 3, f, -1.0, r);
+    if (FW) scatter_vector(s, nd, 3, fW, -1.0, FW);
+    const int *slots = s->aero_slot + 324 * e;
+    if (K) {
+      spin_to_theta_columns(Kq, 18, nd, s->Tnode);
+      scatter_matrix(slots, 18, Kq, -1.0, K);
+    }
+    if (C)
+      for (int row = 0; row < 18; row++)
+        for (int b = 0; b < 9; b++) {
+          const int slot = slots[row * 18 + 6 * (b / 3) + b % 3];
+          if (slot >= 0) C[slot] -= Kv[row * 9 + b];
+        }
+  }
+}
+
+/* Gravity and dead loads: lambda times constant nodal forces. */
+static void assemble_dead_loads(const gallop_system *s, double lambda, double *r)
+{
+  const gallop_model *m = s->model;
+  for (int i = 0; i < s->nnodes; i++)
+    for (int k = 0; k < 3; k++) {
+      const int row = s->eq[6 * i + k];
+      if (row >= 0) r[row] -= lambda * s->node_mass[i] * m->gravity[k];
+    }
+  for (int l = 0; l < m->nloads; l++) {
+    const gallop_load *ld = m->loads + l;
+    for (int k = 0; k < 3; k++) {
+      const int rf = s->eq[6 * ld->node + k], rm = s->eq[6 * ld->node + 3 + k];
+      if (rf >= 0) r[rf] -= lambda * ld->force[k];
+      if (rm >= 0) r[rm] -= lambda * ld->moment[k];
+    }
+  }
+}
+
+static void assemble_eccentricity(gallop_system *s, double lambda, double *r, double *K)
+{
+  const gallop_model *m = s->model;
+  if (m->ice_e == 0.0 || m->mass == 0.0) return;
+  for (int i = 0; i < s->nnodes; i++) {
+    double M[3], Ke[9], KT[9];
+    eccentricity_torque(s->trib[i], m->mass, m->ice_e, m->gravity, s->Rnode + 9 * i,
+                        m->A0 + 3 * i, M, K ? Ke : NULL);
+    for (int k = 0; k < 3; k++) {
+      const int row = s->eq[6 * i + 3 + k];
+      if (row >= 0) r[row] -= lambda * M[k];
+    }
+    if (!K) continue;
+    mat3_mul(Ke, s->Tnode + 9 * i, KT);
+    for (int a = 0; a < 3; a++) {
+      const int row = s->eq[6 * i + 3 + a];
+      if (row < 0) continue;
+      for (int b = 0; b < 3; b++) {
+        const int col = s->eq[6 * i + 3 + b];
+        if (col < 0) continue;
+        /* same node: the entry sits in column col at row `row` */
+        for (sunindextype p = s->colptr[col]; p < s->colptr[col + 1]; p++)
+          if (s->rowind[p] == row) { K[p] -= lambda * KT[3 * a + b]; break; }
+      }
+    }
+  }
+}
+
+/* Rayleigh damping: r += (a M + b K0) qd, C += a M + b K0. */
+static void assemble_damping(const gallop_system *s, const double *qd, double *r, double *C)
+{
+  if (!s->K0 && s->ray_a == 0.0) return;
+  for (int j = 0; j < s->nq && s->K0 && s->ray_b != 0.0; j++)
+    for (sunindextype p = s->colptr[j]; p < s->colptr[j + 1]; p++) {
+      const double c = s->ray_b * s->K0[p];
+      if (qd) r[s->rowind[p]] += c * qd[j];
+      if (C) C[p] += c;
+    }
+  for (int i = 0; i < s->nnodes; i++)
+    for (int k = 0; k < 3; k++) {
+      const int d = s->eq[6 * i + k];
+      if (d < 0) continue;
+      const double c = s->ray_a * s->node_mass[i];
+      if (qd) r[d] += c * qd[d];
+      if (C) C[s->diag[d]] += c;
+    }
+}
+
+int system_forces(gallop_system *s, const double *q, const double *qd,
+                  gallop_params p, double *r, double *K, double *C, double *FW)
+{
+  const gallop_model *m = s->model;
+  double theta_max;
+  memset(r, 0, (size_t)s->nq * sizeof *r);
+  if (K) memset(K, 0, (size_t)s->nnz * sizeof *K);
+  if (C) memset(C, 0, (size_t)s->nnz * sizeof *C);
+  if (FW) memset(FW, 0, (size_t)s->nq * sizeof *FW);
+
+  gather_nodes(s, q, qd, &theta_max);
+  if (theta_max > THETA_LIMIT) return 2;
+  assemble_beams(s, r, K);
+  if (m->has_aero) assemble_aero(s, p.W, r, K, C, FW);
+  assemble_dead_loads(s, p.lambda, r);
+  assemble_eccentricity(s, p.lambda, r, K);
+  assemble_damping(s, qd, r, C);
+  return 0;
+}
