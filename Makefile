@@ -14,7 +14,7 @@ LDLIBS   := -lsundials_idas -lsundials_cvode -lsundials_arkode -lsundials_kinsol
             -lklu -lnlopt -llapack -lblas -lconfig -lgsl -lgslcblas -lm
 
 BUILD    := build
-DEBS     := libsundials-dev libsuitesparse-dev libnlopt-dev liblapack-dev libconfig-dev \
+DEBS     := gcc libc6-dev libsundials-dev libsuitesparse-dev libnlopt-dev liblapack-dev libconfig-dev \
             libgsl-dev gnuplot-nox libcriterion-dev
 
 LIB_SRC  := $(filter-out src/cli/%,$(wildcard src/*/*.c))

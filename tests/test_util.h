@@ -1,0 +1,30 @@
+/*
+ * test_util.h -- what several test files need: reading a model that must
+ * be valid, and a static solve that must converge.
+ */
+#ifndef GALLOP_TEST_UTIL_H
+#define GALLOP_TEST_UTIL_H
+
+#include "analysis/static_solve.h"
+#include "model/model.h"
+#include "system/system.h"
+
+typedef struct {
+  gallop_model *m;
+  gallop_system *s;
+  double *q;
+  static_result res;
+} solved_model;
+
+/* Reads PATH (relative to the repository root) or fails the test. */
+gallop_model *tu_read(const char *path);
+
+/* Reads, builds and solves statically at wind speed W with the model's load
+ * steps; fails the test if the solve does not converge. */
+void tu_solve(const char *path, double W, solved_model *out);
+void tu_free(solved_model *sm);
+
+/* A reproducible pseudo-random number in [-0.5, 0.5). */
+double tu_rand(unsigned long *state);
+
+#endif
