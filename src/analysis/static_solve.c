@@ -14,34 +14,23 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <kinsol/kinsol.h>
-#include <nvector/nvector_serial.h>
-#include <sunlinsol/sunlinsol_klu.h>
-#include <sunmatrix/sunmatrix_sparse.h>
-
 #include "../core/so3.h"
 #include "../system/jacobian_check.h"
+#include "newton_kinsol.h"
 
 struct static_solver {
   gallop_system *sys;
   static_options opt;
   gallop_params p;
-  SUNContext ctx;
-  void *kmem;
-  N_Vector u, fscale, uscale;
-  SUNMatrix J;
-  SUNLinearSolver LS;
-  double *Kval;
-  double *r;
-  long jac_evals;
-  char last_error[256];
+  newton_kinsol *nk;
+  double *fscale, *uscale;
 };
 
 void static_options_default(static_options *o)
 {
   o->steps = 1;
   o->max_iters = 60;
-  o->ftol = 1e-9;
+  o->ftol = 1e-8;
   o->max_bisections = 10;
   o->rebase = 1;
 }
@@ -74,34 +63,18 @@ void static_scales(const gallop_system *s, double W, double *fscale, double *usc
   }
 }
 
-static int kin_residual(N_Vector u, N_Vector f, void *data)
+static int residual(const double *q, double *r, void *data)
 {
   static_solver *ss = data;
-  const int rc = system_forces(ss->sys, N_VGetArrayPointer(u), NULL, ss->p,
-                               N_VGetArrayPointer(f), NULL, NULL, NULL);
-  return rc ? 1 : 0;   /* > 0: recoverable, KINSOL backtracks */
+  return system_forces(ss->sys, q, NULL, ss->p, r, NULL, NULL, NULL) ? 1 : 0;
 }
 
-static int kin_jacobian(N_Vector u, N_Vector fu, SUNMatrix J, void *data, N_Vector t1, N_Vector t2)
+static int jacobian(const double *q, double *K, void *data)
 {
-  (void)fu; (void)t1; (void)t2;
   static_solver *ss = data;
   gallop_system *s = ss->sys;
-  const int rc = system_forces(s, N_VGetArrayPointer(u), NULL, ss->p, ss->r, ss->Kval, NULL, NULL);
-  if (rc) return 1;
-  memcpy(SUNSparseMatrix_IndexPointers(J), s->colptr, ((size_t)s->nq + 1) * sizeof(sunindextype));
-  memcpy(SUNSparseMatrix_IndexValues(J), s->rowind, (size_t)s->nnz * sizeof(sunindextype));
-  memcpy(SUNSparseMatrix_Data(J), ss->Kval, (size_t)s->nnz * sizeof(double));
-  ss->jac_evals++;
-  return 0;
-}
-
-/* KINSOL's own error messages are kept for the failure report, not printed. */
-static void kin_error_handler(int code, const char *module, const char *function, char *msg, void *data)
-{
-  (void)code; (void)module;
-  static_solver *ss = data;
-  snprintf(ss->last_error, sizeof ss->last_error, "%s: %s", function, msg);
+  double *r = ss->fscale + s->nq;   /* scratch behind the scales */
+  return system_forces(s, q, NULL, ss->p, r, K, NULL, NULL) ? 1 : 0;
 }
 
 static_solver *static_solver_create(gallop_system *s, const static_options *o, char *err, size_t errlen)
@@ -110,94 +83,48 @@ static_solver *static_solver_create(gallop_system *s, const static_options *o, c
   if (!ss) { snprintf(err, errlen, "out of memory"); return NULL; }
   ss->sys = s;
   ss->opt = *o;
-  const sunindextype n = s->nq;
-  ss->Kval = malloc((size_t)s->nnz * sizeof *ss->Kval);
-  ss->r = malloc((size_t)n * sizeof *ss->r);
-  if (!ss->Kval || !ss->r || SUNContext_Create(NULL, &ss->ctx)) goto fail;
-  ss->u = N_VNew_Serial(n, ss->ctx);
-  ss->fscale = N_VNew_Serial(n, ss->ctx);
-  ss->uscale = N_VNew_Serial(n, ss->ctx);
-  ss->J = SUNSparseMatrix(n, n, s->nnz, CSC_MAT, ss->ctx);
-  if (!ss->u || !ss->fscale || !ss->uscale || !ss->J) goto fail;
-  ss->LS = SUNLinSol_KLU(ss->u, ss->J, ss->ctx);
-  ss->kmem = KINCreate(ss->ctx);
-  if (!ss->LS || !ss->kmem) goto fail;
-  N_VConst(0.0, ss->u);
-  if (KINInit(ss->kmem, kin_residual, ss->u) != KIN_SUCCESS) goto fail;
-  if (KINSetUserData(ss->kmem, ss) != KIN_SUCCESS) goto fail;
-  if (KINSetErrHandlerFn(ss->kmem, kin_error_handler, ss) != KIN_SUCCESS) goto fail;
-  if (KINSetLinearSolver(ss->kmem, ss->LS, ss->J) != KINLS_SUCCESS) goto fail;
-  if (KINSetJacFn(ss->kmem, kin_jacobian) != KINLS_SUCCESS) goto fail;
-  if (KINSetMaxSetupCalls(ss->kmem, 1) != KIN_SUCCESS) goto fail;      /* full Newton */
-  if (KINSetNumMaxIters(ss->kmem, o->max_iters) != KIN_SUCCESS) goto fail;
-  if (KINSetFuncNormTol(ss->kmem, o->ftol) != KIN_SUCCESS) goto fail;
-  if (KINSetScaledStepTol(ss->kmem, 1e-15) != KIN_SUCCESS) goto fail;
-  if (KINSetPrintLevel(ss->kmem, 0) != KIN_SUCCESS) goto fail;
+  ss->fscale = malloc(2 * (size_t)s->nq * sizeof *ss->fscale);
+  ss->uscale = malloc((size_t)s->nq * sizeof *ss->uscale);
+  if (!ss->fscale || !ss->uscale) { snprintf(err, errlen, "out of memory"); static_solver_free(ss); return NULL; }
+  ss->nk = nk_create(s->nq, s->nnz, s->colptr, s->rowind, residual, jacobian, ss, o->max_iters, o->ftol,
+                     err, errlen);
+  if (!ss->nk) { static_solver_free(ss); return NULL; }
   return ss;
-fail:
-  snprintf(err, errlen, "KINSOL: could not set up the static solver (SUNDIALS or KLU initialisation failed)");
-  static_solver_free(ss);
-  return NULL;
 }
 
 void static_solver_free(static_solver *ss)
 {
   if (!ss) return;
-  if (ss->kmem) KINFree(&ss->kmem);
-  if (ss->LS) SUNLinSolFree(ss->LS);
-  if (ss->J) SUNMatDestroy(ss->J);
-  if (ss->u) N_VDestroy(ss->u);
-  if (ss->fscale) N_VDestroy(ss->fscale);
-  if (ss->uscale) N_VDestroy(ss->uscale);
-  if (ss->ctx) SUNContext_Free(&ss->ctx);
-  free(ss->Kval);
-  free(ss->r);
+  nk_free(ss->nk);
+  free(ss->fscale);
+  free(ss->uscale);
   free(ss);
-}
-
-/* Scaled max-norm of the residual at q, or +inf if it cannot be evaluated. */
-static double scaled_residual(static_solver *ss, const double *q)
-{
-  gallop_system *s = ss->sys;
-  if (system_forces(s, q, NULL, ss->p, ss->r, NULL, NULL, NULL)) return INFINITY;
-  const double *fs = N_VGetArrayPointer(ss->fscale);
-  double m = 0.0;
-  for (int i = 0; i < s->nq; i++) m = fmax(m, fabs(ss->r[i] * fs[i]));
-  return m;
 }
 
 int static_solver_solve(static_solver *ss, double *q, gallop_params p, static_result *res)
 {
   gallop_system *s = ss->sys;
   const size_t bytes = (size_t)s->nq * sizeof *q;
+  double *q0 = malloc(bytes);
+  if (!q0) { snprintf(res->message, sizeof res->message, "out of memory"); return 1; }
+  memcpy(q0, q, bytes);
   ss->p = p;
-  ss->last_error[0] = '\0';
-  static_scales(s, p.W, N_VGetArrayPointer(ss->fscale), N_VGetArrayPointer(ss->uscale));
-  memcpy(N_VGetArrayPointer(ss->u), q, bytes);
-  const long jac0 = ss->jac_evals;
-  const int flag = KINSol(ss->kmem, ss->u, KIN_LINESEARCH, ss->uscale, ss->fscale);
-  long nni = 0;
-  KINGetNumNonlinSolvIters(ss->kmem, &nni);
-  res->newton_iters += nni;
-  res->jac_evals += ss->jac_evals - jac0;
+  static_scales(s, p.W, ss->fscale, ss->uscale);
+  nk_report rep;
+  const int rc = nk_solve(ss->nk, q, ss->uscale, ss->fscale, &rep);
+  res->newton_iters += rep.iters;
+  res->jac_evals += rep.jac_evals;
   res->solves++;
-  res->kin_flag = flag;
+  res->kin_flag = rep.flag;
   res->W = p.W;
-  const double fn = scaled_residual(ss, N_VGetArrayPointer(ss->u));
-  res->fnorm = fn;
-  /* KINSOL may stop on a tiny step at a point that does satisfy the
-   * tolerance (round-off floor); the residual decides. */
-  if (flag >= 0 && fn <= 10.0 * ss->opt.ftol) {
-    memcpy(q, N_VGetArrayPointer(ss->u), bytes);
-    return 0;
+  res->fnorm = rep.fnorm;
+  if (rc) {
+    memcpy(q, q0, bytes);
+    snprintf(res->message, sizeof res->message, "KINSOL failed at W = %g m/s, load factor %g: %s", p.W,
+             p.lambda, rep.why);
   }
-  char *name = KINGetReturnFlagName(flag);
-  snprintf(res->message, sizeof res->message,
-           "KINSOL failed at W = %g m/s, load factor %g: %s (%d) after %ld Newton iterations, "
-           "scaled residual %.3g%s%s",
-           p.W, p.lambda, name, flag, nni, fn, ss->last_error[0] ? "; " : "", ss->last_error);
-  free(name);
-  return 1;
+  free(q0);
+  return rc;
 }
 
 int static_solve(gallop_system *s, double *q, double W, const static_options *o, static_result *res)
@@ -207,15 +134,12 @@ int static_solve(gallop_system *s, double *q, double W, const static_options *o,
   res->W = W;
   static_solver *ss = static_solver_create(s, o, err, sizeof err);
   if (!ss) { snprintf(res->message, sizeof res->message, "%s", err); return 1; }
-  double *q0 = malloc((size_t)s->nq * sizeof *q0);
-  if (!q0) { static_solver_free(ss); snprintf(res->message, sizeof res->message, "out of memory"); return 1; }
 
   const int steps = o->steps > 0 ? o->steps : 1;
   double lambda = 0.0, dl = 1.0 / steps;
   int halvings = 0, rc = 0;
   while (lambda < 1.0 - 1e-12) {
     const double target = fmin(1.0, lambda + dl);
-    memcpy(q0, q, (size_t)s->nq * sizeof *q0);
     gallop_params p = { W, target };
     if (static_solver_solve(ss, q, p, res) == 0) {
       lambda = target;
@@ -223,13 +147,11 @@ int static_solve(gallop_system *s, double *q, double W, const static_options *o,
       if (o->rebase) system_rebase(s, q);
       continue;
     }
-    memcpy(q, q0, (size_t)s->nq * sizeof *q0);
     if (++halvings > o->max_bisections) { rc = 1; break; }
     dl *= 0.5;
   }
   res->converged = rc == 0;
   if (rc == 0) res->message[0] = '\0';
-  free(q0);
   static_solver_free(ss);
   return rc;
 }

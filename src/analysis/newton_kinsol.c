@@ -1,0 +1,172 @@
+/*
+ * newton_kinsol.c -- see newton_kinsol.h.  KINSetMaxSetupCalls(1) makes
+ * KINSOL refresh the Jacobian at every iteration (full Newton); the line
+ * search globalizes it.  KINSOL's messages are captured for the failure
+ * report instead of being printed.
+ */
+#include "newton_kinsol.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <kinsol/kinsol.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_klu.h>
+#include <sunmatrix/sunmatrix_sparse.h>
+
+struct newton_kinsol {
+  sunindextype n, nnz;
+  sunindextype *colptr, *rowind;
+  nk_residual_fn G;
+  nk_jacobian_fn J;
+  void *user;
+  double ftol;
+  SUNContext ctx;
+  void *kmem;
+  N_Vector u, us, fs;
+  SUNMatrix A;
+  SUNLinearSolver LS;
+  double *f;
+  long jac_evals;
+  char last_error[256];
+};
+
+static int kin_G(N_Vector u, N_Vector f, void *data)
+{
+  newton_kinsol *nk = data;
+  return nk->G(N_VGetArrayPointer(u), N_VGetArrayPointer(f), nk->user) ? 1 : 0;
+}
+
+static int kin_J(N_Vector u, N_Vector fu, SUNMatrix A, void *data, N_Vector t1, N_Vector t2)
+{
+  (void)fu; (void)t1; (void)t2;
+  newton_kinsol *nk = data;
+  /* KLU keeps its symbolic analysis only if the pattern is untouched, so it
+   * is written back as it was given. */
+  memcpy(SUNSparseMatrix_IndexPointers(A), nk->colptr, ((size_t)nk->n + 1) * sizeof(sunindextype));
+  memcpy(SUNSparseMatrix_IndexValues(A), nk->rowind, (size_t)nk->nnz * sizeof(sunindextype));
+  nk->jac_evals++;
+  return nk->J(N_VGetArrayPointer(u), SUNSparseMatrix_Data(A), nk->user) ? 1 : 0;
+}
+
+static void kin_err(int code, const char *module, const char *function, char *msg, void *data)
+{
+  (void)code; (void)module;
+  newton_kinsol *nk = data;
+  snprintf(nk->last_error, sizeof nk->last_error, "%s: %s", function, msg);
+}
+
+newton_kinsol *nk_create(sunindextype n, sunindextype nnz, const sunindextype *colptr,
+                         const sunindextype *rowind, nk_residual_fn G, nk_jacobian_fn J,
+                         void *user, int max_iters, double ftol, char *err, size_t errlen)
+{
+  newton_kinsol *nk = calloc(1, sizeof *nk);
+  if (!nk) goto fail;
+  nk->n = n;
+  nk->nnz = nnz;
+  nk->G = G;
+  nk->J = J;
+  nk->user = user;
+  nk->ftol = ftol;
+  nk->colptr = malloc(((size_t)n + 1) * sizeof *nk->colptr);
+  nk->rowind = malloc((size_t)nnz * sizeof *nk->rowind);
+  nk->f = malloc((size_t)n * sizeof *nk->f);
+  if (!nk->colptr || !nk->rowind || !nk->f) goto fail;
+  memcpy(nk->colptr, colptr, ((size_t)n + 1) * sizeof *colptr);
+  memcpy(nk->rowind, rowind, (size_t)nnz * sizeof *rowind);
+  if (SUNContext_Create(NULL, &nk->ctx)) goto fail;
+  nk->u = N_VNew_Serial(n, nk->ctx);
+  nk->us = N_VNew_Serial(n, nk->ctx);
+  nk->fs = N_VNew_Serial(n, nk->ctx);
+  nk->A = SUNSparseMatrix(n, n, nnz, CSC_MAT, nk->ctx);
+  if (!nk->u || !nk->us || !nk->fs || !nk->A) goto fail;
+  nk->LS = SUNLinSol_KLU(nk->u, nk->A, nk->ctx);
+  nk->kmem = KINCreate(nk->ctx);
+  if (!nk->LS || !nk->kmem) goto fail;
+  N_VConst(0.0, nk->u);
+  if (KINInit(nk->kmem, kin_G, nk->u) != KIN_SUCCESS) goto fail;
+  if (KINSetUserData(nk->kmem, nk) != KIN_SUCCESS) goto fail;
+  if (KINSetErrHandlerFn(nk->kmem, kin_err, nk) != KIN_SUCCESS) goto fail;
+  if (KINSetLinearSolver(nk->kmem, nk->LS, nk->A) != KINLS_SUCCESS) goto fail;
+  if (KINSetJacFn(nk->kmem, kin_J) != KINLS_SUCCESS) goto fail;
+  if (KINSetMaxSetupCalls(nk->kmem, 1) != KIN_SUCCESS) goto fail;
+  if (KINSetNumMaxIters(nk->kmem, max_iters) != KIN_SUCCESS) goto fail;
+  if (KINSetFuncNormTol(nk->kmem, ftol) != KIN_SUCCESS) goto fail;
+  if (KINSetScaledStepTol(nk->kmem, 1e-15) != KIN_SUCCESS) goto fail;
+  /* KINSOL's default cap on the Newton step is 1000 ||u0|| (scaled), i.e.
+   * about 1 from a zero start: it would truncate the first, perfectly good,
+   * step of a structure loaded from rest. */
+  if (KINSetMaxNewtonStep(nk->kmem, 1e6 * sqrt((double)n)) != KIN_SUCCESS) goto fail;
+  if (KINSetPrintLevel(nk->kmem, getenv("GALLOP_KINSOL_PRINT") ? atoi(getenv("GALLOP_KINSOL_PRINT")) : 0) != KIN_SUCCESS) goto fail;
+  return nk;
+fail:
+  snprintf(err, errlen, "KINSOL: could not set up the Newton solver (SUNDIALS/KLU initialisation "
+                        "failed or out of memory)");
+  nk_free(nk);
+  return NULL;
+}
+
+void nk_free(newton_kinsol *nk)
+{
+  if (!nk) return;
+  if (nk->kmem) KINFree(&nk->kmem);
+  if (nk->LS) SUNLinSolFree(nk->LS);
+  if (nk->A) SUNMatDestroy(nk->A);
+  if (nk->u) N_VDestroy(nk->u);
+  if (nk->us) N_VDestroy(nk->us);
+  if (nk->fs) N_VDestroy(nk->fs);
+  if (nk->ctx) SUNContext_Free(&nk->ctx);
+  free(nk->colptr);
+  free(nk->rowind);
+  free(nk->f);
+  free(nk);
+}
+
+int nk_solve(newton_kinsol *nk, double *u, const double *uscale, const double *fscale, nk_report *rep)
+{
+  const size_t bytes = (size_t)nk->n * sizeof(double);
+  nk->last_error[0] = '\0';
+  memcpy(N_VGetArrayPointer(nk->u), u, bytes);
+  memcpy(N_VGetArrayPointer(nk->us), uscale, bytes);
+  memcpy(N_VGetArrayPointer(nk->fs), fscale, bytes);
+  const long jac0 = nk->jac_evals;
+  double *u0 = malloc(bytes);
+  if (!u0) { snprintf(rep->why, sizeof rep->why, "out of memory"); return 1; }
+  memcpy(u0, u, bytes);
+  rep->iters = 0;
+  /* Plain Newton first: from a nearby state it converges quadratically even
+   * where an intermediate iterate has a large residual (stiff axial terms),
+   * which a line search on ||G|| would reject and then crawl.  If it fails,
+   * start again from u with the line search. */
+  static const int strategy[2] = { KIN_NONE, KIN_LINESEARCH };
+  for (int k = 0; k < 2; k++) {
+    if (k > 0) memcpy(N_VGetArrayPointer(nk->u), u0, bytes);
+    rep->flag = KINSol(nk->kmem, nk->u, strategy[k], nk->us, nk->fs);
+    long it = 0;
+    KINGetNumNonlinSolvIters(nk->kmem, &it);
+    rep->iters += it;
+    memcpy(u, N_VGetArrayPointer(nk->u), bytes);
+    /* KINSOL may stop (tiny step, iteration limit) at a point that does
+     * satisfy the tolerance, where round-off keeps its own test from
+     * passing; the residual decides. */
+    rep->fnorm = INFINITY;
+    if (nk->G(u, nk->f, nk->user) == 0) {
+      rep->fnorm = 0.0;
+      for (sunindextype i = 0; i < nk->n; i++) rep->fnorm = fmax(rep->fnorm, fabs(nk->f[i] * fscale[i]));
+    }
+    if (rep->fnorm <= 10.0 * nk->ftol) break;
+  }
+  free(u0);
+  rep->jac_evals = nk->jac_evals - jac0;
+  if (rep->fnorm <= 10.0 * nk->ftol) {
+    rep->why[0] = '\0';
+    return 0;
+  }
+  char *name = KINGetReturnFlagName(rep->flag);
+  snprintf(rep->why, sizeof rep->why, "%s (%d) after %ld Newton iterations, scaled residual %.3g%s%.200s",
+           name, rep->flag, rep->iters, rep->fnorm, nk->last_error[0] ? "; " : "", nk->last_error);
+  free(name);
+  return 1;
+}

@@ -1,0 +1,54 @@
+/*
+ * dae.h -- the equations of motion as a first-order DAE, built on the one
+ * assembly of system.h.  State y = [q (nq); v (nt)], v the translational
+ * velocities; yp = dy/dt.  With qd = [v on the translational DOFs, q' on the
+ * rotational ones]:
+ *
+ *   rows 0..nq-1       R_F = F(q, qd; W) + M v'    (M v' on translational rows)
+ *   rows nq..nq+nt-1   R_K = q'_t - v
+ *
+ * With the paper's massless rotations and no rotational damping the
+ * rotational rows are algebraic (index-1 DAE, IDA with IDASetId).  Both
+ * Jacobians share one CSC pattern (n x n, n = nq + nt, every diagonal entry
+ * stored, rows sorted):
+ *   A = dR/dy,  B = dR/dyp,  and IDA's J = A + c_j B.
+ * The pencil (A, B) at an equilibrium is the linearization that the
+ * stability analysis uses.
+ */
+#ifndef GALLOP_DAE_H
+#define GALLOP_DAE_H
+
+#include "system.h"
+
+typedef struct {
+  gallop_system *sys;
+  int n;                    /* nq + nt */
+  sunindextype nnz;
+  sunindextype *colptr, *rowind;
+  double *tmass;            /* nt: mass of each translational DOF, kg */
+  /* scratch of the system's size */
+  double *qd, *r, *K, *C;
+} gallop_dae;
+
+gallop_dae *dae_create(gallop_system *s);
+void dae_free(gallop_dae *d);
+
+/* R(y, yp) into r (n).  Returns system_forces' code. */
+int dae_residual(gallop_dae *d, const double *y, const double *yp, double W, double *r);
+
+/* A = dR/dy and B = dR/dyp (nnz values each; either may be NULL), and r if
+ * not NULL. */
+int dae_jacobians(gallop_dae *d, const double *y, const double *yp, double W,
+                  double *r, double *A, double *B);
+
+/* J = dR/dy + cj dR/dyp (nnz values). */
+int dae_jacobian(gallop_dae *d, const double *y, const double *yp, double W, double cj, double *J);
+
+/* The variable types for IDASetId: 1 differential, 0 algebraic (n entries):
+ * a rotational DOF is algebraic when its column of dF/dqd is zero. */
+void dae_variable_ids(gallop_dae *d, const double *y, double W, double *id);
+
+/* y = [q; 0] from a static state q. */
+void dae_state_from_static(const gallop_dae *d, const double *q, double *y);
+
+#endif
