@@ -11,6 +11,7 @@
 #include "../analysis/static_solve.h"
 #include "../system/jacobian_check.h"
 #include "cli.h"
+#include "static_paths.h"
 
 /* Tolerance on the relative FD error that --check-jacobian calls a pass. */
 #define JACOBIAN_TOL 1e-6
@@ -77,20 +78,44 @@ static int check_jacobian(gallop_system *s, const double *q, double W)
 
 int cmd_static(int argc, char **argv)
 {
-  const char *model_path = NULL, *nodes_path = NULL;
+  const char *model_path = NULL, *nodes_path = NULL, *out = NULL, *range = NULL;
   int check = 0, steps = -1;
-  double W = NAN;
+  double W = NAN, profile = NAN;
+  cont_method method = CONT_NATURAL;
   for (int i = 2; i < argc; i++) {
     if (!strcmp(argv[i], "--nodes") && i + 1 < argc) nodes_path = argv[++i];
     else if (!strcmp(argv[i], "--wind")) { W = cli_double("--wind", i + 1 < argc ? argv[i + 1] : NULL); i++; }
     else if (!strcmp(argv[i], "--steps")) { steps = cli_int("--steps", i + 1 < argc ? argv[i + 1] : NULL); i++; }
     else if (!strcmp(argv[i], "--check-jacobian")) check = 1;
+    else if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
+    else if (!strcmp(argv[i], "--wind-range") && i + 1 < argc) range = argv[++i];
+    else if (!strcmp(argv[i], "--profile")) { profile = cli_double("--profile", i + 1 < argc ? argv[i + 1] : NULL); i++; }
+    else if (!strcmp(argv[i], "--method") && i + 1 < argc) {
+      const char *v = argv[++i];
+      if (!strcmp(v, "natural")) method = CONT_NATURAL;
+      else if (!strcmp(v, "arclength")) method = CONT_ARCLENGTH;
+      else { fprintf(stderr, "gallop static: --method must be natural or arclength (got '%s')\n", v); return 2; }
+    }
     else if (argv[i][0] == '-') { fprintf(stderr, "gallop static: unknown option '%s'\n", argv[i]); return 2; }
     else if (!model_path) model_path = argv[i];
     else { fprintf(stderr, "gallop static: unexpected argument '%s'\n", argv[i]); return 2; }
   }
   if (!model_path) {
-    fprintf(stderr, "usage: gallop static MODEL [--nodes FILE] [--wind W] [--steps N] [--check-jacobian]\n");
+    fprintf(stderr, "usage: gallop static MODEL [--nodes FILE] [--wind W] [--steps N] [--check-jacobian]\n"
+                    "       gallop static MODEL --wind-range A:B:STEP --out FILE [--method natural|arclength]\n"
+                    "       gallop static MODEL --profile W --out FILE\n");
+    return 2;
+  }
+  double ra = 0, rb = 0, rs = 0;
+  if (range) {
+    char tail;
+    if (sscanf(range, "%lf:%lf:%lf%c", &ra, &rb, &rs, &tail) != 3 || !(rs > 0) || rb == ra) {
+      fprintf(stderr, "gallop static: --wind-range wants A:B:STEP with STEP > 0 and A != B (got '%s')\n", range);
+      return 2;
+    }
+  }
+  if ((range || !isnan(profile)) && !out) {
+    fprintf(stderr, "gallop static: --wind-range and --profile need --out FILE\n");
     return 2;
   }
   gallop_model *m = cli_read_model(model_path);
@@ -100,6 +125,13 @@ int cmd_static(int argc, char **argv)
   gallop_system *s = system_create(m, err, sizeof err);
   if (!s) { fprintf(stderr, "gallop: %s\n", err); model_free(m); return 1; }
 
+  if (range || !isnan(profile)) {
+    const int rc = range ? static_wind_range(s, ra, rb, rs, method, out, argc, argv)
+                         : static_profile(s, profile, out, argc, argv);
+    system_free(s);
+    model_free(m);
+    return rc;
+  }
   static_options opt;
   static_options_default(&opt);
   opt.steps = steps > 0 ? steps : m->static_steps;
@@ -131,11 +163,11 @@ int cmd_static(int argc, char **argv)
     system_node_motion(s, q, tip, u, rv);
     printf("last_node_displacement = %.9g %.9g %.9g m\n", u[0], u[1], u[2]);
   }
-  int out = rc ? 1 : 0;
-  if (nodes_path && write_nodes(nodes_path, s, q, argc, argv)) out = 1;
-  if (check && check_jacobian(s, q, W)) out = 1;
+  int status = rc ? 1 : 0;
+  if (nodes_path && write_nodes(nodes_path, s, q, argc, argv)) status = 1;
+  if (check && check_jacobian(s, q, W)) status = 1;
   free(q);
   system_free(s);
   model_free(m);
-  return out;
+  return status;
 }

@@ -1,0 +1,119 @@
+/*
+ * static_paths.c -- the CSV outputs of `gallop static` along a wind-speed
+ * range (continuation) and along the span at one wind speed (profile).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../analysis/cable_measures.h"
+#include "../analysis/continuation.h"
+#include "../analysis/static_solve.h"
+#include "cli.h"
+#include "static_paths.h"
+
+typedef struct {
+  FILE *f;
+  int node;
+  int progress;
+  double stop;
+  int total;
+} range_writer;
+
+static int write_range_point(gallop_system *s, const double *q, const cont_point *pt, void *user)
+{
+  range_writer *w = user;
+  cable_summary cs;
+  double rel[3];
+  cable_summarize(s, q, &cs);
+  cable_relative_position(s, q, w->node, rel);
+  fprintf(w->f, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d\n", pt->mu, cable_swing_deg(s, q, w->node),
+          cable_twist_deg(s, q, w->node), rel[1], rel[2], cs.max_tension, pt->newton_iters);
+  fflush(w->f);   /* what is computed stays on disk if a later point fails */
+  if (pt->fold) fprintf(stderr, "gallop static: fold passed between the previous point and W = %g m/s\n", pt->mu);
+  if (w->progress) fprintf(stderr, "\rcontinuation: W = %7.3f m/s (%d points)", pt->mu, pt->index + 1);
+  return 0;
+}
+
+int static_wind_range(gallop_system *s, double a, double b, double step, cont_method method,
+                      const char *out, int argc, char **argv)
+{
+  FILE *f = cli_csv_open(out, "wind_speed,swing_deg,twist_deg,midspan_y,midspan_z,max_tension,newton_iterations",
+                         argc, argv);
+  if (!f) return 1;
+  cont_options o;
+  cont_options_default(&o);
+  o.method = method;
+  o.start = a;
+  o.stop = b;
+  o.step = step;
+  range_writer w = { f, cable_midspan_node(s->model), cli_progress_enabled(), b, 0 };
+  double *q = calloc((size_t)s->nq, sizeof *q);
+  cont_result res;
+  int rc = cont_initial_state(s, q, &o, &res);
+  if (rc == 0) rc = continuation_run(s, q, &o, write_range_point, &w, &res);
+  if (w.progress) fputc('\n', stderr);
+  fclose(f);
+  printf("method = %s\n", method == CONT_NATURAL ? "natural" : "arclength");
+  printf("points = %d\n", res.points);
+  printf("folds = %d\n", res.folds);
+  printf("newton_iterations = %ld\n", res.newton_iters);
+  printf("output = %s\n", out);
+  if (rc) {
+    fprintf(stderr, "gallop static: %s (KINSOL code %d; the %d points before it are in %s)\n", res.message,
+            res.kin_flag, res.points, out);
+    printf("failed_at_wind_speed = %.6g m/s\n", res.mu_failed);
+  }
+  free(q);
+  return rc;
+}
+
+/* The state at wind speed W: directly, and by natural continuation from 0
+ * if the direct solve does not converge. */
+static int solve_at(gallop_system *s, double *q, double W, char *msg, size_t len)
+{
+  static_options so;
+  static_options_default(&so);
+  so.steps = s->model->static_steps;
+  so.rebase = 0;
+  static_result sr;
+  if (static_solve(s, q, W, &so, &sr) == 0) return 0;
+  memset(q, 0, (size_t)s->nq * sizeof *q);
+  cont_options o;
+  cont_options_default(&o);
+  o.start = 0.0;
+  o.stop = W;
+  o.step = W / ceil(W / 1.0);
+  cont_result res;
+  if (cont_initial_state(s, q, &o, &res) == 0 && continuation_run(s, q, &o, NULL, NULL, &res) == 0) return 0;
+  snprintf(msg, len, "%s", res.message);
+  return 1;
+}
+
+int static_profile(gallop_system *s, double W, const char *out, int argc, char **argv)
+{
+  char msg[768];
+  double *q = calloc((size_t)s->nq, sizeof *q);
+  if (!q || solve_at(s, q, W, msg, sizeof msg)) {
+    fprintf(stderr, "gallop static: no equilibrium at W = %g m/s: %s\n", W, q ? msg : "out of memory");
+    free(q);
+    return 1;
+  }
+  FILE *f = cli_csv_open(out, "x,swing_deg,twist_deg,y,z", argc, argv);
+  if (!f) { free(q); return 1; }
+  for (int i = 0; i < s->nnodes; i++) {
+    double rel[3];
+    cable_relative_position(s, q, i, rel);
+    const double swing = (fabs(rel[1]) + fabs(rel[2]) > 0.0) ? cable_swing_deg(s, q, i) : 0.0;
+    fprintf(f, "%.10g,%.10g,%.10g,%.10g,%.10g\n", s->model->X[3 * i], swing, cable_twist_deg(s, q, i),
+            rel[1], rel[2]);
+  }
+  fclose(f);
+  printf("wind_speed = %.6g m/s\n", W);
+  printf("midspan_swing = %.6f deg\n", cable_swing_deg(s, q, cable_midspan_node(s->model)));
+  printf("midspan_twist = %.6f deg\n", cable_twist_deg(s, q, cable_midspan_node(s->model)));
+  printf("output = %s\n", out);
+  free(q);
+  return 0;
+}
