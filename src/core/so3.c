@@ -33,32 +33,35 @@ void so3_exp(const double theta[3], double R[9])
     a = 1.0 - t2 / 6.0;
     b = 0.5 - t2 / 24.0;
   } else {
+    const double sh = sin(0.5 * t);
     a = sin(t) / t;
-    b = (1.0 - cos(t)) / t2;
+    b = 2.0 * sh * sh / t2;   /* (1 - cos t)/t^2 without cancellation */
   }
   so3_series(theta, a, b, R);
 }
 
 void so3_log(const double R[9], double theta[3])
 {
-  double c = 0.5 * (R[0] + R[4] + R[8] - 1.0);
-  if (c > 1.0) c = 1.0;
-  if (c < -1.0) c = -1.0;
-  const double t = acos(c);
-  /* 2 sin(t) * axis = vee(R - R^T) */
+  /* 2 sin(t) * axis = vee(R - R^T) and 2 cos(t) + 1 = trace(R).  The angle
+   * comes from atan2 of both, which is accurate to round-off over [0, pi]
+   * (acos of the trace alone loses half the digits near 0 and near pi). */
   const double v[3] = { R[7] - R[5], R[2] - R[6], R[3] - R[1] };
+  const double s = 0.5 * vec3_norm(v);
+  const double c = 0.5 * (R[0] + R[4] + R[8] - 1.0);
+  const double t = atan2(s, c);
   if (t < 1e-4) {
     const double f = 0.5 * (1.0 + t * t / 6.0);
     for (int i = 0; i < 3; i++) theta[i] = f * v[i];
     return;
   }
-  if (t < M_PI - 1e-3) {
-    const double f = 0.5 * t / sin(t);
+  if (t < 0.75 * M_PI) {
+    const double f = 0.5 * t / s;
     for (int i = 0; i < 3; i++) theta[i] = f * v[i];
     return;
   }
-  /* Near pi the antisymmetric part vanishes: take the axis from the symmetric
-   * part, (R + R^T)/2 = cos t I + (1 - cos t) n n^T, and its sign from v. */
+  /* Towards pi the antisymmetric part vanishes: take the axis from the
+   * symmetric part, (R + R^T)/2 = cos t I + (1 - cos t) n n^T, and its sign
+   * from v. */
   const double oc = 1.0 - c;
   int k = 0;
   for (int i = 1; i < 3; i++)
@@ -81,7 +84,8 @@ void so3_tangent(const double theta[3], double T[9])
     a = 0.5 - t2 / 24.0;
     b = 1.0 / 6.0 - t2 / 120.0;
   } else {
-    a = (1.0 - cos(t)) / t2;
+    const double sh = sin(0.5 * t);
+    a = 2.0 * sh * sh / t2;   /* (1 - cos t)/t^2 without cancellation */
     b = (t - sin(t)) / (t2 * t);
   }
   so3_series(theta, a, b, T);
