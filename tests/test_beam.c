@@ -71,7 +71,7 @@ typedef struct {
 
 static int bt_eval(const bt_elem *e, int opts, double f[12], double *K, beam_corot_local *loc)
 {
-  return beam_corot_eval_opt(&e->s, e->L0, e->E0, e->x1, e->x2, e->R1, e->R2, opts, f, K, loc);
+  return beam_corot_eval_opt(&e->s, e->L0, e->E0, e->x1, e->x2, e->R1, e->R2, NULL, opts, f, K, loc);
 }
 
 /* The three sections of the random tests (length in [3] is the chord). */

@@ -30,8 +30,10 @@ static int write_nodes(const char *path, const gallop_system *s, const double *q
   return fclose(f) != 0;
 }
 
-/* A reproducible state near q: random translations (1 % of the element
- * length), rotations (0.05 rad) and velocities (0.5 m/s, 0.05 rad/s). */
+/* A reproducible state near q: random translations (up to 0.1 % of the
+ * element length: more would load the elements with axial forces whose
+ * round-off hides the small aerodynamic terms), rotations (0.05 rad) and
+ * velocities (0.5 m/s, 0.05 rad/s). */
 static void perturbed_state(const gallop_system *s, const double *q, double *qp, double *qd)
 {
   const double L = system_length_scale(s);
@@ -42,7 +44,7 @@ static void perturbed_state(const gallop_system *s, const double *q, double *qp,
     x = x * 6364136223846793005UL + 1442695040888963407UL;
     const double r2 = ((x >> 11) * (1.0 / 9007199254740992.0)) - 0.5;
     const int t = system_is_translation(s, i);
-    qp[i] = q[i] + (t ? 0.02 * L : 0.1) * r1;
+    qp[i] = q[i] + (t ? 0.002 * L : 0.1) * r1;
     qd[i] = t ? 1.0 * r2 : 0.1 * r2;
   }
 }

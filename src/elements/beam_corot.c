@@ -92,19 +92,23 @@ static int degenerate(double ln, double f[12], double *K, beam_corot_local *loc)
 
 int beam_corot_eval_opt(const beam_section *s, double L0, const double E0[9],
                         const double x1[3], const double x2[3],
-                        const double R1[9], const double R2[9], int opts,
+                        const double R1[9], const double R2[9],
+                        const beam_curvature *cv, int opts,
                         double f[12], double *K, beam_corot_local *loc)
 {
+  /* the nodes' reference triads as this element sees them */
+  const double *T1 = cv ? cv->T1 : E0, *T2 = cv ? cv->T2 : E0;
   /* ---- element frame ---------------------------------------------------- */
   double d[3] = { x2[0] - x1[0], x2[1] - x1[1], x2[2] - x1[2] };
   const double ln = vec3_norm(d);
   if (!(ln > 0.0)) return degenerate(ln, f, K, loc);
   const double r1[3] = { d[0] / ln, d[1] / ln, d[2] / ln };
 
-  const double e2ref[3] = { E0[1], E0[4], E0[7] };  /* E0 [0 1 0]^T */
+  const double e2ref1[3] = { T1[1], T1[4], T1[7] };  /* T1 [0 1 0]^T */
+  const double e2ref2[3] = { T2[1], T2[4], T2[7] };
   double q1[3], q2[3], q[3], c[3], r2[3], r3[3];
-  mat3_vec(R1, e2ref, q1);
-  mat3_vec(R2, e2ref, q2);
+  mat3_vec(R1, e2ref1, q1);
+  mat3_vec(R2, e2ref2, q2);
   for (int i = 0; i < 3; i++) q[i] = 0.5 * (q1[i] + q2[i]);
   vec3_cross(r1, q, c);
   const double nc = vec3_norm(c), nq = vec3_norm(q);
@@ -125,17 +129,19 @@ int beam_corot_eval_opt(const beam_section *s, double L0, const double E0[9],
 
   /* ---- local rotations and local element --------------------------------- */
   double th1[3], th2[3], RE[9], Rb[9];
-  mat3_mul(R1, E0, RE);
+  mat3_mul(R1, T1, RE);
   mat3_tmul(Rr, RE, Rb);
   so3_log(Rb, th1);
-  mat3_mul(R2, E0, RE);
+  mat3_mul(R2, T2, RE);
   mat3_tmul(Rr, RE, Rb);
   so3_log(Rb, th2);
   if (vec3_norm(th1) > BEAM_THETA_MAX || vec3_norm(th2) > BEAM_THETA_MAX) ret = 1;
 
   const double a[7] = { ln - L0, th1[0], th1[1], th1[2], th2[0], th2[1], th2[2] };
   double fl[7], Kl[49];
-  const double N = beam_local_eval(s, L0, a, opts, fl, K ? Kl : NULL);
+  const double a0[7] = { 0.0, cv ? cv->th01[0] : 0.0, cv ? cv->th01[1] : 0.0, cv ? cv->th01[2] : 0.0,
+                        cv ? cv->th02[0] : 0.0, cv ? cv->th02[1] : 0.0, cv ? cv->th02[2] : 0.0 };
+  const double N = beam_local_eval_ref(s, L0, a, cv ? a0 : NULL, opts, fl, K ? Kl : NULL);
 
   if (loc) {
     loc->length = ln;
@@ -346,5 +352,49 @@ int beam_corot_eval(const beam_section *s, double L0, const double E0[9],
                     const double R1[9], const double R2[9],
                     double f[12], double *K, beam_corot_local *loc)
 {
-  return beam_corot_eval_opt(s, L0, E0, x1, x2, R1, R2, 0, f, K, loc);
+  return beam_corot_eval_opt(s, L0, E0, x1, x2, R1, R2, NULL, 0, f, K, loc);
+}
+
+int beam_corot_eval_curved(const beam_section *s, double L0, const double E0[9],
+                           const beam_curvature *cv,
+                           const double x1[3], const double x2[3],
+                           const double R1[9], const double R2[9],
+                           double f[12], double *K, beam_corot_local *loc)
+{
+  return beam_corot_eval_opt(s, L0, E0, x1, x2, R1, R2, cv, 0, f, K, loc);
+}
+
+/* The smallest rotation taking the unit vector a to the unit vector b. */
+static void rotation_between(const double a[3], const double b[3], double R[9])
+{
+  double w[3];
+  vec3_cross(a, b, w);
+  const double sn = vec3_norm(w), ang = atan2(sn, vec3_dot(a, b));
+  if (sn > 0.0)
+    for (int i = 0; i < 3; i++) w[i] *= ang / sn;
+  so3_exp(w, R);
+}
+
+int beam_curvature_init(beam_curvature *cv, const double E0[9], const double X1[3],
+                        const double X2[3], const double t1[3], const double t2[3])
+{
+  const double e1[3] = { E0[0], E0[3], E0[6] };
+  double C[9];
+  rotation_between(e1, t1, C);
+  mat3_mul(C, E0, cv->T1);
+  rotation_between(e1, t2, C);
+  mat3_mul(C, E0, cv->T2);
+  memset(cv->th01, 0, sizeof cv->th01);
+  memset(cv->th02, 0, sizeof cv->th02);
+  /* the reference local rotations are whatever the element's own kinematics
+   * read in the reference configuration (R = I) */
+  const beam_section unit = { 1.0, 1.0, 1.0, 1.0 };
+  double I[9], f[12], dx[3];
+  beam_corot_local loc;
+  mat3_identity(I);
+  for (int i = 0; i < 3; i++) dx[i] = X2[i] - X1[i];
+  const int rc = beam_corot_eval_opt(&unit, vec3_norm(dx), E0, X1, X2, I, I, cv, 0, f, NULL, &loc);
+  memcpy(cv->th01, loc.theta1, sizeof cv->th01);
+  memcpy(cv->th02, loc.theta2, sizeof cv->th02);
+  return rc;
 }

@@ -53,4 +53,36 @@ int beam_corot_eval(const beam_section *s, double L0, const double E0[9],
                     const double R1[9], const double R2[9],
                     double f[12], double *K, beam_corot_local *loc);
 
+/*
+ * A curved reference.  The nodes of a polygon that discretizes a curved
+ * cable are kinks: a section turning about the cable's tangent there turns
+ * about an axis that is neither chord, and the straight element reads that
+ * as lateral end slopes whose bowing lets the tension do work -- a spurious
+ * torsional foundation of about w^2 h^2/(12 H) per unit length for a cable
+ * (w weight per length, h element length), which for a conductor dwarfs
+ * GJ/l^2 (docs/theory.md).  With a curved reference each node carries its
+ * own reference triad T_i, whose first axis is the node's tangent; the
+ * element sees reference local rotations theta0_i, bending and torsion act on
+ * theta_i - theta0_i, and the bowing strain is c(theta) - c(theta0), which
+ * does not change when both ends turn together about the chord.
+ */
+typedef struct {
+  double T1[9], T2[9];      /* reference triads of node 1 and 2 (columns)        */
+  double th01[3], th02[3];  /* local rotations of the reference configuration    */
+} beam_curvature;
+
+/* From the reference positions X1, X2, the element frame E0 and the unit
+ * reference tangents t1, t2 of the two nodes (pointing from node 1 to node 2;
+ * pass the chord for a node that is a corner or an end).  Returns 0, or 1 if
+ * the reference frame is degenerate. */
+int beam_curvature_init(beam_curvature *cv, const double E0[9], const double X1[3],
+                        const double X2[3], const double t1[3], const double t2[3]);
+
+/* beam_corot_eval about a curved reference (cv = NULL: straight). */
+int beam_corot_eval_curved(const beam_section *s, double L0, const double E0[9],
+                           const beam_curvature *cv,
+                           const double x1[3], const double x2[3],
+                           const double R1[9], const double R2[9],
+                           double f[12], double *K, beam_corot_local *loc);
+
 #endif

@@ -27,10 +27,17 @@ enum {
 double beam_local_eval(const beam_section *s, double L0, const double a[7],
                        int opts, double fl[7], double Kl[49]);
 
+/* The same about a curved reference a0 (7, NULL = straight): bending and
+ * torsion act on a - a0, and eps = u/L0 + c(t) - c(t0) with c the bowing
+ * form above. */
+double beam_local_eval_ref(const beam_section *s, double L0, const double a[7], const double *a0,
+                           int opts, double fl[7], double Kl[49]);
+
 /* beam_corot_eval with option bits (beam_corot_eval == opts 0). */
 int beam_corot_eval_opt(const beam_section *s, double L0, const double E0[9],
                         const double x1[3], const double x2[3],
-                        const double R1[9], const double R2[9], int opts,
+                        const double R1[9], const double R2[9],
+                        const beam_curvature *cv, int opts,
                         double f[12], double *K, beam_corot_local *loc);
 
 #endif

@@ -65,7 +65,10 @@ int system_check_jacobian(gallop_system *s, const double *q, const double *qd,
     double *x = pass == 0 ? qq : vv;
     for (int j = 0; j < n; j++) {
       const int trans = system_is_translation(s, j);
-      const double hj = h * (pass == 0 ? (trans ? L : 1.0) : 1.0);
+      /* Velocities: the aerodynamic forces vary on the scale of the wind
+       * speed, while the residual carries axial forces many orders larger,
+       * whose round-off would swamp a step of h m/s. */
+      const double hj = pass == 0 ? h * (trans ? L : 1.0) : 100.0 * h * fmax(1.0, fabs(p.W));
       const double x0 = x[j];
       x[j] = x0 + hj;
       if ((rc = system_forces(s, qq, vv, p, rp, NULL, NULL, NULL))) goto out;

@@ -16,8 +16,9 @@ typedef struct {
   int worst_C_col, worst_C_row;
 } jacobian_check_result;
 
-/* Central differences with step h times the DOF's scale (a length for
- * translations, 1 for rotations).  Returns 0, or the assembly's error code. */
+/* Central differences with step h times the DOF's scale (the mean element
+ * length for translations, 1 for rotations, 100 max(1, W) for rates).
+ * Returns 0, or the assembly's error code. */
 int system_check_jacobian(gallop_system *s, const double *q, const double *qd,
                           gallop_params p, double h, jacobian_check_result *res);
 

@@ -24,6 +24,7 @@
 #define GALLOP_SYSTEM_H
 
 #include <sundials/sundials_types.h>
+#include "../elements/beam_corot.h"
 #include "../model/model.h"
 
 typedef struct {
@@ -48,6 +49,7 @@ typedef struct {
   int *diag;                /* nq: position of each diagonal entry in the values */
 
   int *beam_slot;           /* 144 per beam element: value index, -1 if restrained */
+  beam_curvature *beam_cv;  /* per beam element: its curved reference (nodal tangents) */
   int *aero_slot;           /* 324 per aero element                           */
 
   /* Rayleigh damping C = a M + b K0 (K0: values in the pattern), if set. */

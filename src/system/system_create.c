@@ -11,6 +11,7 @@
 
 #include <stdio.h>
 #include <stdlib.h>
+#include <math.h>
 #include <string.h>
 
 #include "../core/so3.h"
@@ -99,6 +100,79 @@ static void element_slots(const gallop_system *s, const int *nodes, int nn, int 
     }
 }
 
+/* Turning angle between two consecutive chords below which their common
+ * node is a point of a smooth curve (a discretized cable) rather than a
+ * corner of a frame. */
+#define SMOOTH_NODE_MAX_TURN (20.0 * M_PI / 180.0)
+
+static void unit_chord(const gallop_model *m, int e, double c[3])
+{
+  const double *a = m->X + 3 * m->elem[2 * e], *b = m->X + 3 * m->elem[2 * e + 1];
+  for (int i = 0; i < 3; i++) c[i] = b[i] - a[i];
+  const double n = vec3_norm(c);
+  for (int i = 0; i < 3; i++) c[i] /= n;
+}
+
+/* The curved reference of every element (beam_corot.h).  A node shared by
+ * exactly two elements that turn by less than SMOOTH_NODE_MAX_TURN is a
+ * point of a smooth curve: its tangent is the bisector of the two unit
+ * chords.  The free end of an element whose other node is smooth (the end
+ * of a cable) takes the mirror image of that tangent about the chord, so the
+ * end element is a symmetric arc like its neighbours.  Elsewhere (corners,
+ * junctions, straight pieces) the tangent is the element's own chord. */
+static int beam_references(const gallop_model *m, beam_curvature *cv)
+{
+  const int n = m->nnodes;
+  int *count = calloc((size_t)n, sizeof *count), *other = malloc(2 * (size_t)n * sizeof *other);
+  double *tan = calloc(3 * (size_t)n, sizeof *tan);   /* 0 where not smooth */
+  if (!count || !other || !tan) { free(count); free(other); free(tan); return 1; }
+  for (int e = 0; e < m->nelem; e++)
+    for (int a = 0; a < 2; a++) {
+      const int nd = m->elem[2 * e + a];
+      if (count[nd] < 2) other[2 * nd + count[nd]] = e;
+      count[nd]++;
+    }
+  for (int nd = 0; nd < n; nd++) {
+    if (count[nd] != 2) continue;
+    double c1[3], c2[3];
+    unit_chord(m, other[2 * nd], c1);
+    unit_chord(m, other[2 * nd + 1], c2);
+    /* point both "through" the node: the first into it, the second out of it */
+    if (m->elem[2 * other[2 * nd] + 1] != nd)
+      for (int i = 0; i < 3; i++) c1[i] = -c1[i];
+    if (m->elem[2 * other[2 * nd + 1]] != nd)
+      for (int i = 0; i < 3; i++) c2[i] = -c2[i];
+    if (acos(fmax(-1.0, fmin(1.0, vec3_dot(c1, c2)))) > SMOOTH_NODE_MAX_TURN) continue;
+    double t[3];
+    for (int i = 0; i < 3; i++) t[i] = c1[i] + c2[i];
+    const double nt = vec3_norm(t);
+    for (int i = 0; i < 3; i++) tan[3 * nd + i] = t[i] / nt;
+  }
+  int rc = 0;
+  for (int e = 0; e < m->nelem; e++) {
+    double c[3], t[2][3];
+    unit_chord(m, e, c);
+    for (int a = 0; a < 2; a++) {
+      const int nd = m->elem[2 * e + a], nb = m->elem[2 * e + 1 - a];
+      const double *tn = tan + 3 * nd, *tb = tan + 3 * nb;
+      for (int i = 0; i < 3; i++) t[a][i] = c[i];
+      if (vec3_norm(tn) > 0.0) {
+        const double sg = vec3_dot(tn, c) >= 0.0 ? 1.0 : -1.0;
+        for (int i = 0; i < 3; i++) t[a][i] = sg * tn[i];
+      } else if (count[nd] == 1 && vec3_norm(tb) > 0.0) {
+        const double sg = vec3_dot(tb, c) >= 0.0 ? 1.0 : -1.0, d = sg * vec3_dot(tb, c);
+        for (int i = 0; i < 3; i++) t[a][i] = 2.0 * d * c[i] - sg * tb[i];
+      }
+    }
+    rc |= beam_curvature_init(cv + e, m->E0 + 9 * e, m->X + 3 * m->elem[2 * e],
+                              m->X + 3 * m->elem[2 * e + 1], t[0], t[1]);
+  }
+  free(count);
+  free(other);
+  free(tan);
+  return rc;
+}
+
 gallop_system *system_create(const gallop_model *m, char *err, size_t errlen)
 {
   gallop_system *s = calloc(1, sizeof *s);
@@ -176,6 +250,14 @@ gallop_system *system_create(const gallop_model *m, char *err, size_t errlen)
   s->aero_slot = malloc(324 * (size_t)(m->naero > 0 ? m->naero : 1) * sizeof *s->aero_slot);
   if (!s->beam_slot || !s->aero_slot) goto oom;
   for (int e = 0; e < m->nelem; e++) element_slots(s, m->elem + 2 * e, 2, s->beam_slot + 144 * e);
+  s->beam_cv = malloc((size_t)(m->nelem > 0 ? m->nelem : 1) * sizeof *s->beam_cv);
+  if (!s->beam_cv) goto oom;
+  if (beam_references(m, s->beam_cv)) {
+    snprintf(err, errlen, "%s: an element's reference frame is degenerate (its section axis lies along "
+             "its chord or a node's tangent)", m->path);
+    system_free(s);
+    return NULL;
+  }
   for (int e = 0; e < m->naero; e++) element_slots(s, m->aero_elem + 3 * e, 3, s->aero_slot + 324 * e);
   return s;
 
@@ -191,7 +273,7 @@ void system_free(gallop_system *s)
 {
   if (!s) return;
   free(s->eq); free(s->tdof); free(s->is_trans); free(s->node_mass); free(s->trib); free(s->Rb);
-  free(s->colptr); free(s->rowind); free(s->diag); free(s->beam_slot); free(s->aero_slot);
+  free(s->colptr); free(s->rowind); free(s->diag); free(s->beam_slot); free(s->aero_slot); free(s->beam_cv);
   free(s->K0); free(s->xnode); free(s->Rnode); free(s->Tnode); free(s->vnode);
   free(s);
 }

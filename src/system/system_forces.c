@@ -76,7 +76,7 @@ static void assemble_beams(gallop_system *s, double *r, double *K)
   double f[12], Ke[144];
   for (int e = 0; e < m->nelem; e++) {
     const int *nd = m->elem + 2 * e;
-    beam_corot_eval(&sec, m->L0[e], m->E0 + 9 * e, s->xnode + 3 * nd[0], s->xnode + 3 * nd[1],
+    beam_corot_eval_curved(&sec, m->L0[e], m->E0 + 9 * e, s->beam_cv + e, s->xnode + 3 * nd[0], s->xnode + 3 * nd[1],
                     s->Rnode + 9 * nd[0], s->Rnode + 9 * nd[1], f, K ? Ke : NULL, NULL);
     scatter_vector(s, nd, 2, f, 1.0, r);
     if (K) {
