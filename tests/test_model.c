@@ -355,8 +355,10 @@ Test(model_files, discrete_chain_references)
   double H, sag;
   gallop_model *m = read_ok(VERIF "ssnl114.cfg");
   sag = chain_sag(m, &H);
-  cr_expect_lt(fabs(sag - 6.3542), 1e-3, "SSNL114 chain sag %.5f", sag);
-  cr_expect_lt(fabs(H - 13202.0), 1.0, "SSNL114 chain H %.2f", H);
+  /* the file shares 325 m of unstretched length among chords of a 6 m
+   * starting catenary (cable.unstretched_length): its exact chain sags 6.3562 m */
+  cr_expect_lt(fabs(sag - 6.3562), 1e-3, "SSNL114 chain sag %.5f", sag);
+  cr_expect_lt(fabs(H - 13210.0), 1.0, "SSNL114 chain H %.2f", H);
   printf("SSNL114 as a chain of point weights: sag %.4f m, H %.1f N\n", sag, H);
   cr_expect_lt(rel(sag, 6.352), 0.005);
   model_free(m);

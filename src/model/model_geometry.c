@@ -21,7 +21,8 @@
 int model_read_cable(mk_ctx *c, const config_setting_t *root, gallop_model *m)
 {
   static const char *const keys[] = { "span", "sag", "horizontal_tension",
-                                      "elements", "reference", "ends", NULL };
+                                      "elements", "reference", "ends",
+                                      "unstretched_length", NULL };
   const config_setting_t *g = config_setting_get_member(root, "cable");
   if (config_setting_type(g) != CONFIG_TYPE_GROUP)
     return mk_error(c, g, "cable", "must be a group { span = ..; ... } (got %s)",
@@ -88,8 +89,31 @@ int model_read_cable(mk_ctx *c, const config_setting_t *root, gallop_model *m)
                       m->sag, half, m->H);
   }
 
+  /* unstretched_length: the catenary is only the starting shape, and the
+   * elements share this stress-free length in proportion to their chords
+   * (a slack cable that must find its own sag, e.g. Code_Aster SSNL114). */
+  const config_setting_t *su = config_setting_get_member(g, "unstretched_length");
+  double unstretched = 0.0;
+  if (su) {
+    if (config_setting_get_member(g, "reference"))
+      return mk_error(c, su, "cable.unstretched_length",
+                      "sets the stress-free lengths itself: do not give cable.reference with it");
+    if (mk_number(c, g, "cable", "unstretched_length", MK_REQUIRED, MK_POSITIVE, &unstretched) < 0)
+      return -1;
+    if (!(unstretched >= 0.5 * m->span) || !(unstretched <= 2.0 * m->span))
+      return mk_error(c, su, "cable.unstretched_length",
+                      "must lie between span/2 and 2 span (got %g m for a span of %g m; check units: m)",
+                      unstretched, m->span);
+    m->prestressed = 0;
+  }
+
   if (mesh_cable_generate(m, nelem, w) < 0)
     return mk_error(c, g, "cable", "out of memory for %d elements", nelem);
+  if (su) {
+    double total = 0.0;
+    for (int e = 0; e < m->nelem; e++) total += m->L0[e];
+    for (int e = 0; e < m->nelem; e++) m->L0[e] *= unstretched / total;
+  }
   return 0;
 }
 
