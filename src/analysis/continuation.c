@@ -12,6 +12,12 @@
 #include "newton_kinsol.h"
 #include "static_solve.h"
 
+/* A corrector that moves the state by more than this many times the
+ * predicted change (natural), or by more than this fraction of the step
+ * (arclength), is taken to have jumped to another branch. */
+#define JUMP_FACTOR 4.0
+#define ARC_JUMP_FRACTION 0.5
+
 void cont_options_default(cont_options *o)
 {
   o->method = CONT_NATURAL;
@@ -82,7 +88,14 @@ static int run_natural(gallop_system *s, double *q, const cont_options *o, cont_
   static_options_default(&so);
   static_solver *ss = static_solver_create(s, &so, res->message, sizeof res->message);
   double *qprev = malloc((size_t)n * sizeof *qprev), *qtry = malloc((size_t)n * sizeof *qtry);
-  if (!ss || !qprev || !qtry) { static_solver_free(ss); free(qprev); free(qtry); return 1; }
+  double *qpred = malloc((size_t)n * sizeof *qpred), *us = malloc((size_t)n * sizeof *us);
+  double *fs = malloc((size_t)n * sizeof *fs);
+  if (!ss || !qprev || !qtry || !qpred || !us || !fs) {
+    static_solver_free(ss);
+    free(qprev); free(qtry); free(qpred); free(us); free(fs);
+    return 1;
+  }
+  static_scales(s, params_at(o, o->start).W, fs, us);
 
   cont_point pt = { o->start, 0, 0, 0 };
   int rc = cb && cb(s, q, &pt, user);
@@ -97,7 +110,26 @@ static int run_natural(gallop_system *s, double *q, const cont_options *o, cont_
       qtry[i] = have_prev ? q[i] + (q[i] - qprev[i]) * (target - mu) / (mu - muprev) : q[i];
     static_result sr;
     memset(&sr, 0, sizeof sr);
-    if (static_solver_solve(ss, qtry, params_at(o, target), &sr) == 0) {
+    /* the predicted change of the state, to judge the corrector by */
+    double pred = 0.0;
+    for (int i = 0; i < n; i++) pred = fmax(pred, fabs((qtry[i] - q[i]) * us[i]));
+    for (int i = 0; i < n; i++) qpred[i] = qtry[i];
+    int ok = static_solver_solve(ss, qtry, params_at(o, target), &sr) == 0;
+    if (ok && have_prev) {
+      /* A corrector that lands much farther from the prediction than the
+       * prediction itself moved has jumped to another branch (past a fold):
+       * refuse it and shorten the step instead. */
+      double corr = 0.0;
+      for (int i = 0; i < n; i++) corr = fmax(corr, fabs((qtry[i] - qpred[i]) * us[i]));
+      if (corr > JUMP_FACTOR * fmax(pred, 1e-12)) {
+        ok = 0;
+        snprintf(sr.message, sizeof sr.message,
+                 "the corrector jumped (scaled change %.3g for a predicted %.3g): a fold or a branch "
+                 "point is near",
+                 corr, pred);
+      }
+    }
+    if (ok) {
       memcpy(qprev, q, (size_t)n * sizeof *q);
       memcpy(q, qtry, (size_t)n * sizeof *q);
       muprev = mu;
@@ -130,8 +162,7 @@ static int run_natural(gallop_system *s, double *q, const cont_options *o, cont_
     }
   }
   static_solver_free(ss);
-  free(qprev);
-  free(qtry);
+  free(qprev); free(qtry); free(qpred); free(us); free(fs);
   return res->failed ? 1 : 0;
 }
 
@@ -293,7 +324,15 @@ static int run_arclength(gallop_system *s, double *q, const cont_options *o, con
   /* scales: the state like the static solver, mu by the step */
   static_scales(s, o->start, fs, us);
   for (int i = 0; i < n; i++) b.D[i] = us[i];
-  b.D[n] = 1.0 / step;
+  /* Weigh the parameter like the state over the first step, so that the
+   * arclength follows the path through a fold instead of degenerating into
+   * a parameter step (which cannot turn). */
+  {
+    double dq = 0.0;
+    for (int i = 0; i < n; i++) dq += pow(b.D[i] * (zt[i] - z[i]), 2);
+    const double dmu = fabs(zt[n] - z[n]);
+    b.D[n] = (dq > 0.0 && dmu > 0.0) ? sqrt(dq) / dmu : 1.0 / step;
+  }
   double ds = scaled_distance(&b, zt, z);
   const double ds0 = ds, ds_max = 2.0 * ds0;
   memcpy(zold, z, ((size_t)n + 1) * sizeof *z);
@@ -313,7 +352,12 @@ static int run_arclength(gallop_system *s, double *q, const cont_options *o, con
     us[n] = b.D[n];
     fs[n] = 1.0 / ds;
     nk_report rep;
-    if (nk_solve(nk, zt, us, fs, &rep) == 0) {
+    int ok = nk_solve(nk, zt, us, fs, &rep) == 0;
+    if (ok && scaled_distance(&b, zt, b.zp) > ARC_JUMP_FRACTION * ds) {
+      ok = 0;
+      snprintf(rep.why, sizeof rep.why, "the corrector left the step's neighbourhood (jumped branch)");
+    }
+    if (ok) {
       res->newton_iters += rep.iters;
       const double dmu = zt[n] - z[n];
       pt.fold = dmu * dmu_prev < 0.0;

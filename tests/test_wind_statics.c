@@ -1,0 +1,124 @@
+/*
+ * test_wind_statics.c -- the static response in wind and under the ice
+ * eccentricity against references computed independently:
+ *   - pure drag: the cable plane tilts by atan(0.5 rho D W^2 C_D / (m g));
+ *   - eccentricity alone: the midspan twist of GJ psi'' = m g e cos(psi),
+ *     psi(0) = psi(l) = 0, solved here by shooting (GSL odeiv2 + brent);
+ *   - the twist converges with the mesh (16, 32, 64 elements).
+ */
+#include <criterion/criterion.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+#include <gsl/gsl_roots.h>
+#include <math.h>
+#include <stdio.h>
+
+#include "analysis/cable_measures.h"
+#include "test_util.h"
+
+Test(wind_statics, pure_drag_swing_matches_the_rigid_tilt)
+{
+  solved_model sm;
+  tu_solve("models/verification/swing_constant_cd.cfg", 0.0, &sm);
+  const gallop_model *m = sm.m;
+  const int mid = cable_midspan_node(m);
+  static_options o;
+  static_options_default(&o);
+  static_solver *ss = static_solver_create(sm.s, &o, NULL, 0);
+  cr_assert_not_null(ss);
+  /* the table's C_D, not a number typed here */
+  double c[3];
+  aero_table_eval(m->table, 0.0, c, NULL);
+  double worst = 0.0;
+  for (double W = 2.5; W <= 25.0 + 1e-9; W += 2.5) {
+    static_result r = { 0 };
+    gallop_params p = { W, 1.0 };
+    cr_assert_eq(static_solver_solve(ss, sm.q, p, &r), 0, "W = %g: %s", W, r.message);
+    const double phi = cable_swing_deg(sm.s, sm.q, mid);
+    const double ref = atan(0.5 * m->rho * m->D * W * W * c[0] / (m->mass * 9.81)) * 180.0 / M_PI;
+    worst = fmax(worst, fabs(phi - ref) / ref);
+    cr_expect_lt(fabs(phi - ref), 0.01 * ref, "W = %g: swing %.4f deg, rigid tilt %.4f deg", W, phi, ref);
+  }
+  printf("pure drag: worst relative swing error over 2.5-25 m/s %.2e\n", worst);
+  static_solver_free(ss);
+  tu_free(&sm);
+}
+
+/* psi'' = k cos(psi) */
+static int twist_rhs(double t, const double y[], double f[], void *par)
+{
+  (void)t;
+  const double k = *(const double *)par;
+  f[0] = y[1];
+  f[1] = k * cos(y[0]);
+  return GSL_SUCCESS;
+}
+
+typedef struct { double k, l; double mid; } bvp;
+
+/* psi(l) for the initial slope s; psi(l/2) on the side. */
+static double shoot(double s, void *par)
+{
+  bvp *b = par;
+  gsl_odeiv2_system sys = { twist_rhs, NULL, 2, &b->k };
+  gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-3, 1e-12, 1e-12);
+  double t = 0.0, y[2] = { 0.0, s };
+  gsl_odeiv2_driver_apply(d, &t, 0.5 * b->l, y);
+  b->mid = y[0];
+  gsl_odeiv2_driver_apply(d, &t, b->l, y);
+  gsl_odeiv2_driver_free(d);
+  return y[0];
+}
+
+static double bvp_midspan_twist(double GJ, double mge, double l)
+{
+  bvp b = { mge / GJ, l, 0.0 };
+  gsl_function F = { shoot, &b };
+  gsl_root_fsolver *r = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  /* psi'(0) lies between -k l/2 (linear, cos = 1) and 0 */
+  gsl_root_fsolver_set(r, &F, -b.k * l, 0.0);
+  for (int it = 0; it < 200; it++) {
+    gsl_root_fsolver_iterate(r);
+    if (gsl_root_test_interval(gsl_root_fsolver_x_lower(r), gsl_root_fsolver_x_upper(r), 1e-14, 1e-12) == GSL_SUCCESS)
+      break;
+  }
+  shoot(gsl_root_fsolver_root(r), &b);
+  gsl_root_fsolver_free(r);
+  return b.mid;
+}
+
+static double twist_of(const char *path, double W)
+{
+  solved_model sm;
+  tu_solve(path, W, &sm);
+  const double psi = cable_twist_deg(sm.s, sm.q, cable_midspan_node(sm.m));
+  tu_free(&sm);
+  return psi;
+}
+
+Test(wind_statics, eccentricity_twist_matches_the_torsion_bvp)
+{
+  gallop_model *m = tu_read("models/benchmark/S3.cfg");
+  const double ref = bvp_midspan_twist(m->GJ, m->mass * 9.81 * m->ice_e, m->span) * 180.0 / M_PI;
+  model_free(m);
+  const double psi = twist_of("models/benchmark/S3.cfg", 0.0);
+  cr_expect_lt(fabs(psi - ref), 0.02 * fabs(ref), "midspan twist %.3f deg, BVP %.3f deg", psi, ref);
+  printf("eccentricity alone: midspan twist %.3f deg, BVP GJ psi'' = m g e cos psi %.3f deg\n", psi, ref);
+}
+
+Test(wind_statics, twist_converges_with_the_mesh)
+{
+  const char *files[3] = { "models/benchmark/S3.cfg", "models/verification/twist_mesh_32.cfg",
+                           "models/verification/twist_mesh_64.cfg" };
+  const double winds[2] = { 0.0, 15.0 };
+  for (int w = 0; w < 2; w++) {
+    double psi[3];
+    for (int k = 0; k < 3; k++) psi[k] = twist_of(files[k], winds[w]);
+    printf("twist at W = %g m/s with 16, 32, 64 elements: %.3f, %.3f, %.3f deg\n", winds[w], psi[0], psi[1], psi[2]);
+    for (int k = 0; k < 2; k++)
+      cr_expect_lt(fabs(psi[k] - psi[2]), 0.05 * fabs(psi[2]) + 0.1,
+                   "W = %g: %d elements %.3f deg vs 64 elements %.3f deg", winds[w], 16 << k, psi[k], psi[2]);
+    /* and it is a real twist, not a vanishing one */
+    cr_expect_gt(fabs(psi[0]), 10.0);
+  }
+}
