@@ -62,6 +62,11 @@ demo: deps
 	$(GALLOP) check models/benchmark/benchmark.cfg
 	$(GALLOP) static models/benchmark/benchmark.cfg --nodes results/benchmark_selfweight_nodes.csv
 
+# The paper's figures and tables, from nothing (scripts/paper.sh says what).
+paper: deps
+	$(MAKE) --no-print-directory $(GALLOP)
+	GALLOP=$(GALLOP) scripts/paper.sh
+
 install: $(GALLOP)
 	install -D -m 755 $(GALLOP) $(DESTDIR)$(or $(PREFIX),/usr/local)/bin/gallop
 
