@@ -69,21 +69,26 @@ static void scatter_matrix(const int *slots, int nd, const double *Ke, double si
     if (slots[i] >= 0) K[slots[i]] += sign * Ke[i];
 }
 
-static void assemble_beams(gallop_system *s, double *r, double *K)
+/* Returns the number of elements that flagged a state outside the
+ * formulation (local rotation near pi, degenerate frame). */
+static int assemble_beams(gallop_system *s, double *r, double *K)
 {
+  int bad = 0;
   const gallop_model *m = s->model;
   const beam_section sec = { m->EA, m->EIy, m->EIz, m->GJ };
   double f[12], Ke[144];
   for (int e = 0; e < m->nelem; e++) {
     const int *nd = m->elem + 2 * e;
-    beam_corot_eval_curved(&sec, m->L0[e], m->E0 + 9 * e, s->beam_cv + e, s->xnode + 3 * nd[0], s->xnode + 3 * nd[1],
-                    s->Rnode + 9 * nd[0], s->Rnode + 9 * nd[1], f, K ? Ke : NULL, NULL);
+    bad += beam_corot_eval_curved(&sec, m->L0[e], m->E0 + 9 * e, s->beam_cv + e, s->xnode + 3 * nd[0],
+                                  s->xnode + 3 * nd[1], s->Rnode + 9 * nd[0], s->Rnode + 9 * nd[1], f,
+                                  K ? Ke : NULL, NULL) != 0;
     scatter_vector(s, nd, 2, f, 1.0, r);
     if (K) {
       spin_to_theta_columns(Ke, 12, nd, s->Tnode);
       scatter_matrix(s->beam_slot + 144 * e, 12, Ke, 1.0, K);
     }
   }
+  return bad;
 }
 
 static void assemble_aero(gallop_system *s, double W, double *r, double *K, double *C, double *FW)
@@ -197,10 +202,10 @@ int system_forces(gallop_system *s, const double *q, const double *qd,
 
   gather_nodes(s, q, qd, &theta_max);
   if (theta_max > THETA_LIMIT) return 2;
-  assemble_beams(s, r, K);
+  const int bad = assemble_beams(s, r, K);
   if (m->has_aero) assemble_aero(s, p.W, r, K, C, FW);
   assemble_dead_loads(s, p.lambda, r);
   assemble_eccentricity(s, p.lambda, r, K);
   assemble_damping(s, qd, r, C);
-  return 0;
+  return bad ? 1 : 0;
 }
