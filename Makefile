@@ -29,6 +29,7 @@ TESTBIN  := $(BUILD)/test_gallop
 JOBS     ?= 2
 
 .PHONY: all demo test paper bench deps clean install
+BENCHBIN := $(BUILD)/bench_gallop
 all: $(GALLOP)
 
 # Installs only what is missing, so a machine that has everything is not touched.
@@ -61,6 +62,15 @@ demo: deps
 	$(MAKE) --no-print-directory $(GALLOP)
 	$(GALLOP) check models/benchmark/benchmark.cfg
 	$(GALLOP) static models/benchmark/benchmark.cfg --nodes results/benchmark_selfweight_nodes.csv
+
+$(BENCHBIN): bench/bench.c $(BUILD)/libgallop.a
+	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
+
+# Performance on one core (not part of the tests): bench/results.csv and the
+# table for docs/performance.md.
+bench: deps
+	$(MAKE) --no-print-directory $(BENCHBIN)
+	taskset -c 0 $(BENCHBIN) $(CURDIR)
 
 # The paper's figures and tables, from nothing (scripts/paper.sh says what).
 paper: deps

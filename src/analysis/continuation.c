@@ -95,7 +95,7 @@ static int run_natural(gallop_system *s, double *q, const cont_options *o, cont_
     free(qprev); free(qtry); free(qpred); free(us); free(fs);
     return 1;
   }
-  static_scales(s, params_at(o, o->start).W, fs, us);
+  static_scales(s, params_at(o, o->start).W, 1e-8, fs, us);
 
   cont_point pt = { o->start, 0, 0, 0 };
   int rc = cb && cb(s, q, &pt, user);
@@ -322,7 +322,7 @@ static int run_arclength(gallop_system *s, double *q, const cont_options *o, con
     zt[n] = o->start + dir * h;
   }
   /* scales: the state like the static solver, mu by the step */
-  static_scales(s, o->start, fs, us);
+  static_scales(s, o->start, 1e-8, fs, us);
   for (int i = 0; i < n; i++) b.D[i] = us[i];
   /* Weigh the parameter like the state over the first step, so that the
    * arclength follows the path through a fold instead of degenerating into
@@ -347,7 +347,7 @@ static int run_arclength(gallop_system *s, double *q, const cont_options *o, con
     for (int i = 0; i <= n; i++) b.tau[i] = b.D[i] * (z[i] - zold[i]) / len;
     for (int i = 0; i <= n; i++) b.zp[i] = z[i] + ds * b.tau[i] / b.D[i];
     memcpy(zt, b.zp, ((size_t)n + 1) * sizeof *zt);
-    static_scales(s, params_at(o, z[n]).W, fs, us);
+    static_scales(s, params_at(o, z[n]).W, 1e-8, fs, us);
     for (int i = 0; i < n; i++) us[i] = b.D[i];
     us[n] = b.D[n];
     fs[n] = 1.0 / ds;

@@ -9,6 +9,7 @@
  */
 #include "static_solve.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -35,7 +36,7 @@ void static_options_default(static_options *o)
   o->rebase = 1;
 }
 
-void static_scales(const gallop_system *s, double W, double *fscale, double *uscale)
+void static_scales(const gallop_system *s, double W, double ftol, double *fscale, double *uscale)
 {
   const gallop_model *m = s->model;
   const double L = system_length_scale(s);
@@ -56,6 +57,13 @@ void static_scales(const gallop_system *s, double W, double *fscale, double *usc
     if (fa > f) f = fa;
   }
   if (f < 1e-6 * m->EA) f = 1e-6 * m->EA;   /* unloaded: the stiffness sets the scale */
+  /* Round-off: an element of length l at coordinates of size X carries
+   * axial-force errors of about eps EA X / l, which no Newton step removes.
+   * The scale is kept large enough that ftol sits above ten times that. */
+  double xmax = 1.0, lmin = INFINITY;
+  for (int i = 0; i < 3 * m->nnodes; i++) xmax = fmax(xmax, fabs(m->X[i]));
+  for (int e = 0; e < m->nelem; e++) lmin = fmin(lmin, m->L0[e]);
+  if (m->nelem > 0) f = fmax(f, 10.0 * DBL_EPSILON * m->EA * xmax / lmin / ftol);
   for (int i = 0; i < s->nq; i++) {
     const int t = system_is_translation(s, i);
     fscale[i] = t ? 1.0 / f : 1.0 / (f * L);
@@ -109,7 +117,7 @@ int static_solver_solve(static_solver *ss, double *q, gallop_params p, static_re
   if (!q0) { snprintf(res->message, sizeof res->message, "out of memory"); return 1; }
   memcpy(q0, q, bytes);
   ss->p = p;
-  static_scales(s, p.W, ss->fscale, ss->uscale);
+  static_scales(s, p.W, ss->opt.ftol, ss->fscale, ss->uscale);
   nk_report rep;
   const int rc = nk_solve(ss->nk, q, ss->uscale, ss->fscale, &rep);
   res->newton_iters += rep.iters;
@@ -127,17 +135,14 @@ int static_solver_solve(static_solver *ss, double *q, gallop_params p, static_re
   return rc;
 }
 
-int static_solve(gallop_system *s, double *q, double W, const static_options *o, static_result *res)
+/* Load stepping on lambda at fixed W, halving a failed increment.
+ * Returns 0 when lambda = 1 is reached. */
+static int step_load(static_solver *ss, gallop_system *s, double *q, double W, const static_options *o,
+                     static_result *res)
 {
-  char err[256];
-  memset(res, 0, sizeof *res);
-  res->W = W;
-  static_solver *ss = static_solver_create(s, o, err, sizeof err);
-  if (!ss) { snprintf(res->message, sizeof res->message, "%s", err); return 1; }
-
   const int steps = o->steps > 0 ? o->steps : 1;
   double lambda = 0.0, dl = 1.0 / steps;
-  int halvings = 0, rc = 0;
+  int halvings = 0;
   while (lambda < 1.0 - 1e-12) {
     const double target = fmin(1.0, lambda + dl);
     gallop_params p = { W, target };
@@ -147,10 +152,61 @@ int static_solve(gallop_system *s, double *q, double W, const static_options *o,
       if (o->rebase) system_rebase(s, q);
       continue;
     }
-    if (++halvings > o->max_bisections) { rc = 1; break; }
+    if (++halvings > o->max_bisections) return 1;
     dl *= 0.5;
   }
+  return 0;
+}
+
+/* From the equilibrium at W = 0 (lambda = 1) up to W, in steps that double
+ * after a success and halve after a failure. */
+static int step_wind(static_solver *ss, gallop_system *s, double *q, double W, const static_options *o,
+                     static_result *res)
+{
+  double w = 0.0, dw = fmin(W, 2.0);
+  int halvings = 0;
+  while (w < W - 1e-12) {
+    const double target = fmin(W, w + dw);
+    gallop_params p = { target, 1.0 };
+    if (static_solver_solve(ss, q, p, res) == 0) {
+      w = target;
+      if (o->rebase) system_rebase(s, q);
+      dw *= 2.0;
+      continue;
+    }
+    if (++halvings > o->max_bisections) return 1;
+    dw *= 0.5;
+  }
+  return 0;
+}
+
+int static_solve(gallop_system *s, double *q, double W, const static_options *o, static_result *res)
+{
+  char err[256];
+  memset(res, 0, sizeof *res);
+  res->W = W;
+  static_solver *ss = static_solver_create(s, o, err, sizeof err);
+  if (!ss) { snprintf(res->message, sizeof res->message, "%s", err); return 1; }
+  /* The loads at once (in load steps); failing that in wind, the model's
+   * loads in still air first and then the wind speed raised gradually: a
+   * prestressed cable balances its full weight only, so stepping the
+   * weight cannot ease a strong wind. */
+  int rc = step_load(ss, s, q, W, o, res);
+  if (rc && W != 0.0) {
+    char first[sizeof res->message];
+    snprintf(first, sizeof first, "%s", res->message);
+    memset(q, 0, (size_t)s->nq * sizeof *q);
+    system_reset_base(s);
+    rc = step_load(ss, s, q, 0.0, o, res);
+    if (rc == 0) rc = step_wind(ss, s, q, W, o, res);
+    if (rc) {
+      char again[sizeof res->message];
+      snprintf(again, sizeof again, "%s", res->message);
+      snprintf(res->message, sizeof res->message, "%.300s; then raising W from 0: %.300s", first, again);
+    }
+  }
   res->converged = rc == 0;
+  res->W = W;
   if (rc == 0) res->message[0] = '\0';
   static_solver_free(ss);
   return rc;

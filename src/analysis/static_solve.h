@@ -48,7 +48,8 @@ int static_solver_solve(static_solver *ss, double *q, gallop_params p, static_re
 int static_solve(gallop_system *s, double *q, double W, const static_options *o,
                  static_result *res);
 
-/* Scale factors used for the residual (per row) and the state (per DOF). */
-void static_scales(const gallop_system *s, double W, double *fscale, double *uscale);
+/* Scale factors used for the residual (per row) and the state (per DOF),
+ * for a solve to the scaled tolerance ftol. */
+void static_scales(const gallop_system *s, double W, double ftol, double *fscale, double *uscale);
 
 #endif

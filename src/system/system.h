@@ -83,6 +83,9 @@ void system_node_state(const gallop_system *s, const double *q, int node,
 void system_node_motion(const gallop_system *s, const double *q, int node,
                         double u[3], double rv[3]);
 
+/* Base rotations back to the identity (a fresh start from q = 0). */
+void system_reset_base(gallop_system *s);
+
 /* Fold each node's theta into its base rotation and zero theta in q. */
 void system_rebase(gallop_system *s, double *q);
 

@@ -29,6 +29,11 @@ void system_node_motion(const gallop_system *s, const double *q, int node, doubl
   so3_log(R, rv);
 }
 
+void system_reset_base(gallop_system *s)
+{
+  for (int i = 0; i < s->nnodes; i++) mat3_identity(s->Rb + 9 * i);
+}
+
 void system_rebase(gallop_system *s, double *q)
 {
   for (int i = 0; i < s->nnodes; i++) {
