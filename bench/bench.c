@@ -70,15 +70,52 @@ static gallop_model *s1_with(int n, const char *root)
   return m;
 }
 
-/* Repeat fn until at least `budget` seconds have passed; seconds per call. */
-#define TIME_LOOP(budget, body)                                   \
-  ({                                                              \
-    long reps_ = 0;                                               \
-    const double t0_ = now();                                     \
-    double el_;                                                   \
-    do { body; reps_++; el_ = now() - t0_; } while (el_ < (budget)); \
-    el_ / reps_;                                                  \
-  })
+/* Seconds per call of fn(arg), repeated until at least `budget` seconds
+ * have passed (so that the clock's resolution does not matter). */
+static double time_per_call(double budget, void (*fn)(void *), void *arg)
+{
+  long reps = 0;
+  const double t0 = now();
+  double elapsed;
+  do {
+    fn(arg);
+    reps++;
+    elapsed = now() - t0;
+  } while (elapsed < budget);
+  return elapsed / reps;
+}
+
+typedef struct {
+  gallop_system *s;
+  double *q, *r, *K, *C;
+  SUNLinearSolver LS;
+  SUNMatrix J;
+  N_Vector x, b;
+  cont_options *o;
+} bench_case;
+
+static void run_assembly(void *arg)
+{
+  bench_case *c = arg;
+  gallop_params p = { 10.0, 1.0 };
+  system_forces(c->s, c->q, NULL, p, c->r, c->K, c->C, NULL);
+}
+
+static void run_klu(void *arg)
+{
+  bench_case *c = arg;
+  SUNLinSolSetup(c->LS, c->J);
+  SUNLinSolSolve(c->LS, c->J, c->x, c->b, 0.0);
+}
+
+static void run_continuation(void *arg)
+{
+  bench_case *c = arg;
+  cont_result res;
+  memset(c->q, 0, (size_t)c->s->nq * sizeof *c->q);
+  cont_initial_state(c->s, c->q, c->o, &res);
+  continuation_run(c->s, c->q, c->o, NULL, NULL, &res);
+}
 
 static void bench_scaling(const char *root, double *assembly_s, double *klu_s, const int *ns, int count)
 {
@@ -93,8 +130,8 @@ static void bench_scaling(const char *root, double *assembly_s, double *klu_s, c
     static_options_default(&o);
     static_result res;
     if (static_solve(s, q, 10.0, &o, &res)) fprintf(stderr, "bench: static failed for N = %d: %s\n", n, res.message);
-    gallop_params p = { 10.0, 1.0 };
-    const double ta = TIME_LOOP(0.3, system_forces(s, q, NULL, p, r, K, C, NULL));
+    bench_case c = { s, q, r, K, C, NULL, NULL, NULL, NULL, NULL };
+    const double ta = time_per_call(0.3, run_assembly, &c);
     assembly_s[k] = ta;
     record("assembly", n, "seconds_per_call", ta, "s");
     record("assembly", n, "nonzeros", (double)s->nnz, "-");
@@ -111,7 +148,11 @@ static void bench_scaling(const char *root, double *assembly_s, double *klu_s, c
     SUNLinSolInitialize(LS);
     memcpy(N_VGetArrayPointer(b), r, (size_t)s->nq * sizeof(double));
     SUNLinSolSetup(LS, J);   /* first call: analysis + factorization */
-    const double tk = TIME_LOOP(0.3, { SUNLinSolSetup(LS, J); SUNLinSolSolve(LS, J, x, b, 0.0); });
+    c.LS = LS;
+    c.J = J;
+    c.x = x;
+    c.b = b;
+    const double tk = time_per_call(0.3, run_klu, &c);
     klu_s[k] = tk;
     record("klu_refactor_solve", n, "seconds_per_iteration", tk, "s");
     SUNLinSolFree(LS);
@@ -137,12 +178,8 @@ static double bench_continuation(const char *root)
   o.start = 0.0;
   o.stop = 25.0;
   o.step = 0.5;
-  const double t = TIME_LOOP(1.0, {
-    memset(q, 0, (size_t)s->nq * sizeof *q);
-    cont_result res;
-    cont_initial_state(s, q, &o, &res);
-    continuation_run(s, q, &o, NULL, NULL, &res);
-  });
+  bench_case c = { s, q, NULL, NULL, NULL, NULL, NULL, NULL, NULL, &o };
+  const double t = time_per_call(1.0, run_continuation, &c);
   free(q);
   system_free(s);
   model_free(m);
