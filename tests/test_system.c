@@ -93,3 +93,12 @@ Test(system, rebase_keeps_the_state)
   free(q); free(qd); free(r1); free(r2);
   tu_free(&sm);
 }
+
+/* In wind, with eccentricity and aerodynamic moment: the aerodynamic
+ * stiffness, damping and dF/dW as assembled.  Translational perturbations
+ * are kept small (3 cm) because large ones load the elements with axial
+ * forces whose round-off would swamp the small aerodynamic terms. */
+Test(system, jacobian_matches_finite_differences_in_wind)
+{
+  check_assembled_jacobian("models/benchmark/S2.cfg", 12.0, 0.03, 0.3, 3);
+}

@@ -12,6 +12,11 @@
 
 int cmd_check(int argc, char **argv);
 int cmd_static(int argc, char **argv);
+int cmd_modes(int argc, char **argv);
+int cmd_stability(int argc, char **argv);
+int cmd_onset(int argc, char **argv);
+int cmd_run(int argc, char **argv);
+int cmd_compare(int argc, char **argv);
 
 /* Read a model or print the reader's message and return NULL. */
 gallop_model *cli_read_model(const char *path);
@@ -23,6 +28,10 @@ FILE *cli_csv_open(const char *path, const char *header, int argc, char **argv);
 /* Parse a double / int option value or exit with a message naming it. */
 double cli_double(const char *opt, const char *val);
 int cli_int(const char *opt, const char *val);
+
+/* Parse MODE:AMPLITUDE (e.g. out-of-plane-1:0.01) into name (len bytes)
+ * and amp; 0, or 2 after a usage message naming cmd. */
+int cli_mode_amplitude(const char *cmd, const char *arg, char *name, size_t len, double *amp);
 
 /* Whether progress lines should be drawn (stderr is a terminal). */
 int cli_progress_enabled(void);

@@ -71,6 +71,19 @@ int cli_int(const char *opt, const char *val)
   return (int)v;
 }
 
+int cli_mode_amplitude(const char *cmd, const char *arg, char *name, size_t len, double *amp)
+{
+  const char *colon = strrchr(arg, ':');
+  if (!colon || colon == arg || (size_t)(colon - arg) >= len) {
+    fprintf(stderr, "gallop %s: --perturb wants MODE:AMPLITUDE (e.g. out-of-plane-1:0.01)\n", cmd);
+    return 2;
+  }
+  memcpy(name, arg, (size_t)(colon - arg));
+  name[colon - arg] = '\0';
+  *amp = cli_double("--perturb", colon + 1);
+  return 0;
+}
+
 int cli_progress_enabled(void)
 {
   return isatty(STDERR_FILENO);

@@ -26,6 +26,40 @@ static const char usage[] =
   "                            max_tension,newton_iterations\n"
   "      --method natural|arclength        (default natural; arclength passes folds)\n"
   "      --profile W --out FILE            CSV x,swing_deg,twist_deg,y,z along the span\n"
+  "  modes MODEL [options]   modes of the linearization at an equilibrium (LAPACK dggev)\n"
+  "      --out FILE            write index,frequency_hz,damping_ratio,growth_rate,type\n"
+  "      --wind W              wind speed, m/s (default: the model's wind.speed)\n"
+  "      --count N             modes reported (default 12); --undamped: K and M only\n"
+  "  stability MODEL --wind-range A:B:STEP --out FILE\n"
+  "                          largest growth rate along the static branch:\n"
+  "                          wind_speed,max_growth_rate,frequency_hz,type\n"
+  "  onset MODEL [--wind-range A:B] [--step S] [--out FILE] [--worst-ice-angle]\n"
+  "                          galloping onset/restabilization speeds (NLopt)\n"
+  "  run MODEL --wind W --duration T --out FILE [options]\n"
+  "                          time integration from the static equilibrium at W\n"
+  "                          plus a mode-shaped perturbation; CSV\n"
+  "                          t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg\n"
+  "      --integrator NAME     ida (default; DAE or ODE), cvode, arkode (ODE only:\n"
+  "                            need rotary inertia)\n"
+  "      --rtol R --atol A     tolerances (default 1e-6, 1e-8)\n"
+  "      --output-step DT      s between rows (default 0.05)\n"
+  "      --perturb MODE:AMP    displacement along a mode, m (default: the least\n"
+  "                            stable mode, 0.01)\n"
+  "      --rotary-inertia J    kg m^2/m, overrides section.rotary_inertia\n"
+  "      --max-step H          largest internal step, s\n"
+  "      --max-steps N         internal steps allowed per output step (default 100000)\n"
+  "      --max-order K         BDF order limit of ida and cvode (default 5)\n"
+  "  compare MODEL --wind W --duration T [options]\n"
+  "                          every integrator and tolerance against a reference\n"
+  "                          (IDA, 100 times tighter): errors, statistics, CSV and\n"
+  "                          a work-precision figure (FILE.png)\n"
+  "      --tolerances LIST     rtol values (default 1e-3,1e-4,1e-5,1e-6)\n"
+  "      --integrators LIST    default ida,cvode,arkode\n"
+  "      --atol-scale S        atol = rtol * S (default 1e-2)\n"
+  "      --repeat N            run each case N times, keep the fastest wall time\n"
+  "      --rotary-inertia J, --perturb MODE:AMP, --output-step DT, --max-order K\n"
+  "                            as for run\n"
+  "      --out FILE            default results/compare.csv\n"
   "  help                    this text\n"
   "\n"
   "Output: summaries as `name = value unit` lines on stdout; CSV files with one\n"
@@ -39,6 +73,11 @@ int main(int argc, char **argv)
   }
   if (!strcmp(argv[1], "check")) return cmd_check(argc, argv);
   if (!strcmp(argv[1], "static")) return cmd_static(argc, argv);
+  if (!strcmp(argv[1], "modes")) return cmd_modes(argc, argv);
+  if (!strcmp(argv[1], "stability")) return cmd_stability(argc, argv);
+  if (!strcmp(argv[1], "onset")) return cmd_onset(argc, argv);
+  if (!strcmp(argv[1], "run")) return cmd_run(argc, argv);
+  if (!strcmp(argv[1], "compare")) return cmd_compare(argc, argv);
   fprintf(stderr, "gallop: unknown command '%s' (gallop help lists them)\n", argv[1]);
   return 2;
 }

@@ -59,6 +59,7 @@ void dae_free(gallop_dae *d)
 {
   if (!d) return;
   free(d->colptr); free(d->rowind); free(d->tmass); free(d->qd); free(d->r); free(d->K); free(d->C);
+  free(d->B);
   free(d);
 }
 
@@ -116,12 +117,11 @@ int dae_residual(gallop_dae *d, const double *y, const double *yp, double W, dou
 
 int dae_jacobian(gallop_dae *d, const double *y, const double *yp, double W, double cj, double *J)
 {
-  double *B = malloc((size_t)d->nnz * sizeof *B);
-  if (!B) return -1;
+  if (!d->B && !(d->B = malloc((size_t)d->nnz * sizeof *d->B))) return -1;
+  double *B = d->B;
   const int rc = dae_jacobians(d, y, yp, W, NULL, J, B);
   if (rc == 0)
     for (sunindextype p = 0; p < d->nnz; p++) J[p] += cj * B[p];
-  free(B);
   return rc;
 }
 

@@ -28,6 +28,7 @@ typedef struct {
   double *tmass;            /* nt: mass of each translational DOF, kg */
   /* scratch of the system's size */
   double *qd, *r, *K, *C;
+  double *B;                /* nnz, dae_jacobian's scratch (allocated on first use) */
 } gallop_dae;
 
 gallop_dae *dae_create(gallop_system *s);

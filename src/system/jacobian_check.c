@@ -68,14 +68,25 @@ int system_check_jacobian(gallop_system *s, const double *q, const double *qd,
       /* Velocities: the aerodynamic forces vary on the scale of the wind
        * speed, while the residual carries axial forces many orders larger,
        * whose round-off would swamp a step of h m/s. */
-      const double hj = pass == 0 ? h * (trans ? L : 1.0) : 100.0 * h * fmax(1.0, fabs(p.W));
+      const double hj = pass == 0 ? h * (trans ? L : 1.0) : 1000.0 * h * fmax(1.0, fabs(p.W));
       const double x0 = x[j];
       x[j] = x0 + hj;
       if ((rc = system_forces(s, qq, vv, p, rp, NULL, NULL, NULL))) goto out;
       x[j] = x0 - hj;
       if ((rc = system_forces(s, qq, vv, p, rm, NULL, NULL, NULL))) goto out;
+      if (pass == 0) {
+        for (int i = 0; i < n; i++) fd[i] = (rp[i] - rm[i]) / (2.0 * hj);
+      } else {
+        /* fourth-order central stencil: the rate step must be large to beat
+         * the round-off of the axial forces, so O(h^2) would not do */
+        for (int i = 0; i < n; i++) fd[i] = 8.0 * (rp[i] - rm[i]);
+        x[j] = x0 + 2.0 * hj;
+        if ((rc = system_forces(s, qq, vv, p, rp, NULL, NULL, NULL))) goto out;
+        x[j] = x0 - 2.0 * hj;
+        if ((rc = system_forces(s, qq, vv, p, rm, NULL, NULL, NULL))) goto out;
+        for (int i = 0; i < n; i++) fd[i] = (fd[i] - (rp[i] - rm[i])) / (12.0 * hj);
+      }
       x[j] = x0;
-      for (int i = 0; i < n; i++) fd[i] = (rp[i] - rm[i]) / (2.0 * hj);
       csc_column(s, pass == 0 ? K : C, j, an);
       int wr = 0;
       const double e = column_error(n, an, fd, &wr);

@@ -17,7 +17,8 @@ typedef struct {
 } jacobian_check_result;
 
 /* Central differences with step h times the DOF's scale (the mean element
- * length for translations, 1 for rotations, 100 max(1, W) for rates).
+ * length for translations, 1 for rotations, 1000 max(1, W) for rates, with
+ * a fourth-order stencil there).
  * Returns 0, or the assembly's error code. */
 int system_check_jacobian(gallop_system *s, const double *q, const double *qd,
                           gallop_params p, double h, jacobian_check_result *res);

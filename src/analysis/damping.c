@@ -1,0 +1,96 @@
+/*
+ * damping.c -- the Rayleigh fit of damping.h.
+ */
+#include "damping.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "modes.h"
+
+int damping_fit_rayleigh(gallop_dae *d, const double *q0, double ratio,
+                         const char *name1, const char *name2,
+                         rayleigh_fit *fit, char *err, size_t errlen)
+{
+  gallop_system *s = d->sys;
+  memset(fit, 0, sizeof *fit);
+  fit->ratio = ratio;
+  snprintf(fit->modes[0], sizeof fit->modes[0], "%s", name1);
+  snprintf(fit->modes[1], sizeof fit->modes[1], "%s", name2);
+  /* the still-air modes without any damping */
+  s->ray_a = s->ray_b = 0.0;
+  free(s->K0);
+  s->K0 = NULL;
+  modes_result mr;
+  char e2[512];
+  if (modes_compute(d, q0, 0.0, 1, &mr, e2, sizeof e2)) {
+    snprintf(err, errlen, "damping: still-air modes failed: %s", e2);
+    return 1;
+  }
+  const char *names[2] = { name1, name2 };
+  for (int k = 0; k < 2; k++) {
+    const gallop_mode *md = modes_find(&mr, names[k]);
+    if (!md || !(md->omega > 0)) {
+      size_t used = (size_t)snprintf(err, errlen, "damping: mode '%s' not found among the still-air modes (lowest:", names[k]);
+      for (int j = 0; j < mr.nmodes && j < 8 && used < errlen; j++)
+        used += (size_t)snprintf(err + used, errlen - used, " %s", mr.modes[j].name);
+      if (used < errlen) snprintf(err + used, errlen - used, ")");
+      modes_result_free(&mr);
+      return 2;
+    }
+    fit->omega[k] = md->omega;
+  }
+  modes_result_free(&mr);
+  const double w1 = fit->omega[0], w2 = fit->omega[1];
+  fit->a = 2.0 * ratio * w1 * w2 / (w1 + w2);
+  fit->b = 2.0 * ratio / (w1 + w2);
+  /* K0: the tangent at the still-air equilibrium */
+  double *r = malloc((size_t)s->nq * sizeof *r);
+  double *K0 = malloc((size_t)s->nnz * sizeof *K0);
+  if (!r || !K0) { free(r); free(K0); snprintf(err, errlen, "damping: out of memory"); return 3; }
+  const gallop_params p = { 0.0, 1.0 };
+  const int rc = system_forces(s, q0, NULL, p, r, K0, NULL, NULL);
+  free(r);
+  if (rc) {
+    free(K0);
+    snprintf(err, errlen, "damping: the assembly failed at W = 0 (system_forces code %d)", rc);
+    return 4;
+  }
+  s->K0 = K0;
+  s->ray_a = fit->a;
+  s->ray_b = fit->b;
+  fit->active = 1;
+  return 0;
+}
+
+int damping_setup(gallop_dae *d, const double *q0, rayleigh_fit *fit, char *err, size_t errlen)
+{
+  const gallop_model *m = d->sys->model;
+  if (!m->has_damping) {
+    memset(fit, 0, sizeof *fit);
+    return 0;
+  }
+  return damping_fit_rayleigh(d, q0, m->damping_ratio, m->damping_modes[0], m->damping_modes[1],
+                              fit, err, errlen);
+}
+
+double rayleigh_ratio(const rayleigh_fit *fit, double omega)
+{
+  if (!fit->active || !(omega > 0)) return 0.0;
+  return fit->a / (2.0 * omega) + fit->b * omega / 2.0;
+}
+
+void damping_print(FILE *f, const rayleigh_fit *fit)
+{
+  if (!fit->active) {
+    fprintf(f, "damping = none\n");
+    return;
+  }
+  fprintf(f, "damping = Rayleigh C = a M + b K0 (K0: still-air tangent)\n");
+  fprintf(f, "damping_ratio_target = %.6g\n", fit->ratio);
+  for (int k = 0; k < 2; k++)
+    fprintf(f, "damping_mode_%d = %s (%.6g Hz)\n", k + 1, fit->modes[k], fit->omega[k] / (2.0 * M_PI));
+  fprintf(f, "rayleigh_a = %.9g 1/s\n", fit->a);
+  fprintf(f, "rayleigh_b = %.9g s\n", fit->b);
+}

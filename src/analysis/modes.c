@@ -1,0 +1,365 @@
+/*
+ * modes.c -- the pencil eigenproblem of the linearized DAE (LAPACK dggev),
+ * the filtering of infinite eigenvalues and the classification of the mode
+ * shapes (see modes.h for the rule).
+ */
+#include "modes.h"
+
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+extern void dggev_(const char *jobvl, const char *jobvr, const int *n, double *a, const int *lda,
+                   double *b, const int *ldb, double *alphar, double *alphai, double *beta,
+                   double *vl, const int *ldvl, double *vr, const int *ldvr, double *work,
+                   const int *lwork, int *info);
+
+static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+static double norm3(const double *a) { return sqrt(dot3(a, a)); }
+static void cross3(const double *a, const double *b, double *c)
+{
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+/* The classification frame at state q: chord c, in-plane normal n, o = c x n. */
+static void mode_frame(const gallop_system *s, const double *q, double c[3], double nrm[3], double o[3])
+{
+  const gallop_model *m = s->model;
+  const int N = m->nnodes;
+  double x0[3], xN[3], R[9];
+  system_node_state(s, q, 0, x0, R);
+  system_node_state(s, q, N - 1, xN, R);
+  for (int k = 0; k < 3; k++) c[k] = xN[k] - x0[k];
+  double L = norm3(c);
+  if (!(L > 0)) { c[0] = 1; c[1] = c[2] = 0; L = 1; }
+  for (int k = 0; k < 3; k++) c[k] /= L;
+  /* largest offset from the chord over the nodes (the midspan for a cable) */
+  double best = 0.0, off[3] = { 0, 0, 0 };
+  for (int i = 0; i < N; i++) {
+    double x[3], d[3];
+    system_node_state(s, q, i, x, R);
+    for (int k = 0; k < 3; k++) d[k] = x[k] - x0[k];
+    const double t = dot3(d, c);
+    for (int k = 0; k < 3; k++) d[k] -= t * c[k];
+    const double nd = norm3(d);
+    if (nd > best) { best = nd; memcpy(off, d, sizeof off); }
+  }
+  if (!(best > 1e-9 * L)) {               /* straight: use gravity, else z */
+    const double g = norm3(m->gravity);
+    for (int k = 0; k < 3; k++) off[k] = g > 0 ? m->gravity[k] : (k == 2 ? -1.0 : 0.0);
+    const double t = dot3(off, c);
+    for (int k = 0; k < 3; k++) off[k] -= t * c[k];
+    best = norm3(off);
+    if (!(best > 0)) { off[0] = -c[1]; off[1] = c[0]; off[2] = 0; best = norm3(off); }
+    if (!(best > 0)) { off[0] = 0; off[1] = 0; off[2] = 1; best = 1; }
+  }
+  for (int k = 0; k < 3; k++) nrm[k] = off[k] / best;
+  cross3(c, nrm, o);
+}
+
+/* mirror[i]: the node at the mirror position of node i about the midspan
+ * plane of the reference chord, or -1. */
+static void mirror_map(const gallop_model *m, int *mirror)
+{
+  const int N = m->nnodes;
+  double c[3];
+  for (int k = 0; k < 3; k++) c[k] = m->X[3 * (N - 1) + k] - m->X[k];
+  const double L = norm3(c);
+  for (int k = 0; k < 3; k++) c[k] /= L;
+  for (int i = 0; i < N; i++) {
+    double di[3];
+    for (int k = 0; k < 3; k++) di[k] = m->X[3 * i + k] - m->X[k];
+    const double xi = dot3(di, c);
+    mirror[i] = -1;
+    double best = 1e-6 * L;
+    for (int j = 0; j < N; j++) {
+      double dj[3], e[3];
+      for (int k = 0; k < 3; k++) dj[k] = m->X[3 * j + k] - m->X[k];
+      /* the mirror of i: along-chord coordinate L - xi, same offset */
+      for (int k = 0; k < 3; k++) e[k] = dj[k] - di[k] - (L - 2.0 * xi) * c[k];
+      const double d = norm3(e);
+      if (d < best) { best = d; mirror[i] = j; }
+    }
+  }
+}
+
+static int cmp_modes(const void *pa, const void *pb)
+{
+  const gallop_mode *a = pa, *b = pb;
+  const int ga = !a->oscillatory ? 2 : a->spurious, gb = !b->oscillatory ? 2 : b->spurious;
+  if (ga != gb) return ga - gb;
+  if (a->oscillatory) return (a->omega > b->omega) - (a->omega < b->omega);
+  return (a->sigma < b->sigma) - (a->sigma > b->sigma);
+}
+
+/* Classify one shape (complex, nq) into the family fields of md. */
+static void classify(const gallop_system *s, const double *q, const double complex *phi,
+                     const double c[3], const double nv[3], const double o[3], const int *mirror,
+                     gallop_mode *md)
+{
+  const gallop_model *m = s->model;
+  const int N = m->nnodes;
+  double jrot = m->rotary_inertia;
+  double complex *ac = malloc(3 * (size_t)N * sizeof *ac);
+  if (!ac) {
+    strcpy(md->family, "unclassified");
+    return;
+  }
+  double complex *an = ac + N, *ao = ac + 2 * N;
+  double Ec = 0, En = 0, Eo = 0, Et = 0;
+  for (int i = 0; i < N; i++) {
+    double complex u[3] = { 0, 0, 0 }, w[3] = { 0, 0, 0 }, sp[3] = { 0, 0, 0 };
+    for (int k = 0; k < 3; k++) {
+      const int e = s->eq[6 * i + k], r = s->eq[6 * i + 3 + k];
+      if (e >= 0) u[k] = phi[e];
+      if (r >= 0) w[k] = phi[r];
+    }
+    const double *T = s->Tnode + 9 * i;   /* spin = T(theta) dtheta at this state */
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++) sp[a] += T[3 * a + b] * w[b];
+    ac[i] = u[0] * c[0] + u[1] * c[1] + u[2] * c[2];
+    an[i] = u[0] * nv[0] + u[1] * nv[1] + u[2] * nv[2];
+    ao[i] = u[0] * o[0] + u[1] * o[1] + u[2] * o[2];
+    const double complex tw = sp[0] * c[0] + sp[1] * c[1] + sp[2] * c[2];
+    const double mi = s->node_mass[i];
+    double Ji = jrot > 0 ? jrot * s->trib[i] : (m->has_aero ? mi * 0.125 * m->D * m->D : 0.0);
+    Ec += mi * creal(ac[i] * conj(ac[i]));
+    En += mi * creal(an[i] * conj(an[i]));
+    Eo += mi * creal(ao[i] * conj(ao[i]));
+    Et += Ji * creal(tw * conj(tw));
+  }
+  (void)q;
+  const double tot = Ec + En + Eo + Et;
+  md->frac_out = tot > 0 ? Eo / tot : 0;
+  md->frac_in = tot > 0 ? (Ec + En) / tot : 0;
+  md->frac_tor = tot > 0 ? Et / tot : 0;
+  double Sp = 0, Sm = 0;   /* distance from minus / plus the mirror image */
+  int have_mirror = 1;
+  for (int i = 0; i < N; i++) {
+    const int j = mirror[i];
+    if (j < 0) { have_mirror = 0; break; }
+    const double mi = s->node_mass[i];
+    const double complex dc_sym = ac[i] + ac[j], dn_sym = an[i] - an[j];
+    const double complex dc_anti = ac[i] - ac[j], dn_anti = an[i] + an[j];
+    Sm += mi * creal(dc_sym * conj(dc_sym) + dn_sym * conj(dn_sym));
+    Sp += mi * creal(dc_anti * conj(dc_anti) + dn_anti * conj(dn_anti));
+  }
+  md->symmetry = have_mirror && Sp + Sm > 0 ? (Sp - Sm) / (Sp + Sm) : 0;
+  if (!md->oscillatory) strcpy(md->family, "non-oscillatory");
+  else if (Et > Ec + En + Eo) {
+    md->spurious = !(jrot > 0);
+    strcpy(md->family, md->spurious ? "massless-rotation" : "torsional");
+  }
+  else if (Eo > Ec + En) strcpy(md->family, "out-of-plane");
+  else if (!have_mirror) strcpy(md->family, "in-plane");
+  else strcpy(md->family, md->symmetry >= 0 ? "in-plane-symmetric" : "in-plane-antisymmetric");
+  free(ac);
+}
+
+/* Scale a shape so that its largest translation (else its largest
+ * component) becomes 1. */
+static void normalize_shape(const gallop_system *s, double complex *phi)
+{
+  int imax = -1;
+  double vmax = 0.0;
+  for (int pass = 0; pass < 2 && imax < 0; pass++)
+    for (int i = 0; i < s->nq; i++) {
+      if (pass == 0 && !s->is_trans[i]) continue;
+      const double a = cabs(phi[i]);
+      if (a > vmax) { vmax = a; imax = i; }
+    }
+  const double complex scale = imax >= 0 && vmax > 0 ? 1.0 / phi[imax] : 1.0;
+  for (int i = 0; i < s->nq; i++) phi[i] *= scale;
+}
+
+/* Keep shape k; `number` holds its slot until the modes are sorted. */
+static void store_shape(modes_result *res, int k, const double complex *phi)
+{
+  const int nq = res->nq;
+  res->modes[k].number = k;
+  for (int i = 0; i < nq; i++) {
+    res->shape_re[(size_t)k * nq + i] = creal(phi[i]);
+    res->shape_im[(size_t)k * nq + i] = cimag(phi[i]);
+  }
+}
+
+int modes_compute(gallop_dae *d, const double *q, double W, int undamped,
+                  modes_result *res, char *err, size_t errlen)
+{
+  gallop_system *s = d->sys;
+  const int n = d->n, nq = s->nq;
+  memset(res, 0, sizeof *res);
+  res->nq = nq;
+  double *y = calloc((size_t)n, sizeof *y);
+  double *Av = malloc((size_t)d->nnz * sizeof *Av), *Bv = malloc((size_t)d->nnz * sizeof *Bv);
+  double *A = calloc((size_t)n * n, sizeof *A), *B = calloc((size_t)n * n, sizeof *B);
+  double *VR = malloc((size_t)n * n * sizeof *VR);
+  double *ar = malloc(3 * (size_t)n * sizeof *ar), *ai = ar + n, *be = ar + 2 * n;
+  int *mirror = malloc((size_t)s->model->nnodes * sizeof *mirror);
+  double complex *phi = malloc((size_t)nq * sizeof *phi);
+  double *work = NULL;
+  int rc = 0;
+  if (!y || !Av || !Bv || !A || !B || !VR || !ar || !mirror || !phi) {
+    snprintf(err, errlen, "modes: out of memory (n = %d)", n);
+    rc = -1;
+    goto done;
+  }
+  dae_state_from_static(d, q, y);
+  rc = dae_jacobians(d, y, NULL, W, NULL, Av, Bv);
+  if (rc) {
+    snprintf(err, errlen, "modes: the assembly failed at W = %g m/s (system_forces code %d)", W, rc);
+    goto done;
+  }
+  /* dense, column-major: A and -B */
+  for (int j = 0; j < n; j++)
+    for (sunindextype p = d->colptr[j]; p < d->colptr[j + 1]; p++) {
+      const int i = (int)d->rowind[p];
+      double a = Av[p], b = Bv[p];
+      if (undamped && i < nq) {
+        if (j >= nq) a = 0.0;                 /* dF/dv: damping */
+        else if (!s->is_trans[j]) b = 0.0;    /* dF/d(theta'): rotational damping */
+      }
+      A[i + (size_t)n * j] = a;
+      B[i + (size_t)n * j] = -b;
+    }
+  int lwork = -1, info = 0, one = 1;
+  double wq;
+  dggev_("N", "V", &n, A, &n, B, &n, ar, ai, be, NULL, &one, VR, &n, &wq, &lwork, &info);
+  lwork = info == 0 ? (int)wq : 16 * n;
+  if (lwork < 8 * n) lwork = 8 * n;
+  work = malloc((size_t)lwork * sizeof *work);
+  if (!work) { snprintf(err, errlen, "modes: out of memory"); rc = -1; goto done; }
+  dggev_("N", "V", &n, A, &n, B, &n, ar, ai, be, NULL, &one, VR, &n, work, &lwork, &info);
+  res->info = info;
+  if (info != 0) {
+    snprintf(err, errlen, "modes: LAPACK dggev failed at W = %g m/s (INFO = %d)", W, info);
+    rc = -2;
+    goto done;
+  }
+  res->modes = calloc((size_t)n, sizeof *res->modes);
+  res->shape_re = malloc((size_t)n * nq * sizeof *res->shape_re);
+  res->shape_im = malloc((size_t)n * nq * sizeof *res->shape_im);
+  if (!res->modes || !res->shape_re || !res->shape_im) {
+    snprintf(err, errlen, "modes: out of memory");
+    rc = -1;
+    goto done;
+  }
+  double c[3], nv[3], o[3];
+  mode_frame(s, q, c, nv, o);
+  mirror_map(s->model, mirror);
+  /* keep the shapes in a temporary order, then sort modes with an index */
+  int nm = 0;
+  for (int j = 0; j < n; j++) {
+    const double absa = hypot(ar[j], ai[j]);
+    if (!(fabs(be[j]) > 0) || absa > MODES_S_MAX * fabs(be[j])) {
+      res->ninfinite++;
+      if (ai[j] > 0 && j + 1 < n) { res->ninfinite++; j++; }
+      continue;
+    }
+    const double sr = ar[j] / be[j], si = ai[j] / be[j];
+    gallop_mode *md = &res->modes[nm];
+    if (ai[j] != 0.0 && j + 1 < n && fabs(si) <= MODES_OSC_TOL * hypot(sr, si)) {
+      /* a real eigenvalue that rounding split into a pair (the multiple
+       * eigenvalue -1/b of the Rayleigh-damped massless rotations): keep
+       * both as real eigenvalues */
+      for (int t = 0; t < 2; t++) {
+        gallop_mode *mt = &res->modes[nm];
+        for (int i = 0; i < nq; i++) phi[i] = VR[i + (size_t)n * (j + t)];
+        mt->sigma = sr;
+        mt->zeta = 1.0;
+        strcpy(mt->family, "non-oscillatory");
+        normalize_shape(s, phi);
+        classify(s, q, phi, c, nv, o, mirror, mt);
+        store_shape(res, nm, phi);
+        nm++;
+      }
+      j++;
+      continue;
+    }
+    if (ai[j] != 0.0 && j + 1 < n) {
+      /* a complex pair: columns j (real) and j + 1 (imaginary part) */
+      for (int i = 0; i < nq; i++) phi[i] = VR[i + (size_t)n * j] + I * VR[i + (size_t)n * (j + 1)];
+      md->sigma = sr;
+      md->omega = fabs(si);
+      if (si < 0) for (int i = 0; i < nq; i++) phi[i] = conj(phi[i]);
+      md->oscillatory = 1;
+      j++;
+    } else {
+      for (int i = 0; i < nq; i++) phi[i] = VR[i + (size_t)n * j];
+      md->sigma = sr;
+      md->omega = 0.0;
+      md->oscillatory = 0;
+    }
+    md->freq_hz = md->omega / (2.0 * M_PI);
+    const double mag = hypot(md->sigma, md->omega);
+    md->zeta = mag > 0 ? -md->sigma / mag : 0.0;
+    normalize_shape(s, phi);
+    classify(s, q, phi, c, nv, o, mirror, md);
+    store_shape(res, nm, phi);
+    nm++;
+  }
+  res->nmodes = nm;
+  qsort(res->modes, (size_t)nm, sizeof *res->modes, cmp_modes);
+  /* reorder the shapes to the sorted order */
+  {
+    double *sr2 = malloc((size_t)(nm ? nm : 1) * nq * sizeof *sr2);
+    double *si2 = malloc((size_t)(nm ? nm : 1) * nq * sizeof *si2);
+    if (!sr2 || !si2) { free(sr2); free(si2); snprintf(err, errlen, "modes: out of memory"); rc = -1; goto done; }
+    for (int k = 0; k < nm; k++) {
+      const int src = res->modes[k].number;
+      memcpy(sr2 + (size_t)k * nq, res->shape_re + (size_t)src * nq, (size_t)nq * sizeof *sr2);
+      memcpy(si2 + (size_t)k * nq, res->shape_im + (size_t)src * nq, (size_t)nq * sizeof *si2);
+    }
+    free(res->shape_re); free(res->shape_im);
+    res->shape_re = sr2; res->shape_im = si2;
+  }
+  /* number within each family by frequency (the sorted order) */
+  for (int k = 0; k < nm; k++) {
+    gallop_mode *md = &res->modes[k];
+    int cnt = 1;
+    for (int l = 0; l < k; l++) cnt += !strcmp(res->modes[l].family, md->family);
+    md->number = cnt;
+    snprintf(md->name, sizeof md->name, "%s-%d", md->family, cnt);
+    res->noscillatory += md->oscillatory && !md->spurious;
+  }
+done:
+  free(y); free(Av); free(Bv); free(A); free(B); free(VR); free(ar); free(mirror); free(phi); free(work);
+  if (rc) modes_result_free(res);
+  return rc;
+}
+
+void modes_result_free(modes_result *r)
+{
+  if (!r) return;
+  free(r->modes); free(r->shape_re); free(r->shape_im);
+  r->modes = NULL; r->shape_re = r->shape_im = NULL;
+  r->nmodes = r->noscillatory = 0;
+}
+
+const gallop_mode *modes_find(const modes_result *r, const char *name)
+{
+  for (int k = 0; k < r->nmodes; k++)
+    if (!strcmp(r->modes[k].name, name)) return &r->modes[k];
+  return NULL;
+}
+
+int modes_least_stable(const modes_result *r)
+{
+  int best = -1;
+  for (int k = 0; k < r->nmodes; k++)
+    if (r->modes[k].oscillatory && !r->modes[k].spurious &&
+        (best < 0 || r->modes[k].sigma > r->modes[best].sigma)) best = k;
+  return best;
+}
+
+double modes_max_real(const modes_result *r)
+{
+  double s = -INFINITY;
+  for (int k = 0; k < r->nmodes; k++)
+    if ((!r->modes[k].oscillatory || r->modes[k].spurious) && r->modes[k].sigma > s) s = r->modes[k].sigma;
+  return s;
+}

@@ -1,0 +1,302 @@
+/*
+ * cmd_compare.c -- `gallop compare MODEL --wind W --duration T
+ * [--tolerances 1e-3,1e-4,...] [--integrators ida,cvode,arkode]
+ * [--rotary-inertia J] [--perturb MODE:AMP] [--output-step DT]
+ * [--atol-scale S] [--repeat N] [--max-order K] [--out FILE]`: the same case with each
+ * integrator and tolerance against one reference run (each run N times,
+ * the smallest wall time kept).
+ *
+ *   Equations: identical for every run -- the rotary-inertia ODE when
+ *   J > 0 (all three back-ends), the DAE of massless rotations when J = 0
+ *   (IDA only: cvode and arkode are skipped with a note).  Start: the
+ *   static equilibrium at W plus the mode motion of `gallop run`.
+ *   Tolerances: rtol = each value, atol = rtol * S (default S = 1e-2, i.e.
+ *   atol is rtol relative to a 1 cm / 0.01 rad / 1 cm/s scale), the same for
+ *   every back-end.
+ *   Reference: IDA at rtol = (tightest value) / 100, atol the same way.
+ *   Errors (m): at the quarter-span station, max over y and z of
+ *     err_end = |h(T) - h_ref(T)|,  err_max = max over the output rows.
+ *   CSV (FILE, default results/compare.csv):
+ *     integrator,rtol,atol,completed,err_end,err_max,steps,rhs_evals,
+ *     jac_evals,newton_iters,nonlin_conv_fails,err_test_fails,wall_time
+ *   Figure: FILE with .png in place of .csv, err_max against wall time
+ *   (work-precision), drawn by gnuplot from FILE.gp.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../analysis/dynamics.h"
+#include "../analysis/stability.h"
+#include "cli.h"
+
+#define MAX_TOLS 16
+
+static const char compare_usage[] =
+  "usage: gallop compare MODEL --wind W --duration T [--tolerances 1e-3,1e-4,...]\n"
+  "                      [--integrators ida,cvode,arkode] [--rotary-inertia J]\n"
+  "                      [--perturb MODE:AMP] [--output-step DT] [--atol-scale S]\n"
+  "                      [--repeat N] [--max-order K] [--out FILE]\n";
+
+typedef struct {
+  dyn_stations st;
+  long n, cap;
+  double *h;                /* 2 per row: y_quarter, z_quarter */
+} qhist;
+
+static int qrecord(void *ctx, double t, const double *y)
+{
+  (void)t;
+  qhist *q = ctx;
+  if (q->n == q->cap) {
+    q->cap = q->cap ? 2 * q->cap : 4096;
+    double *h = realloc(q->h, (size_t)q->cap * 2 * sizeof *h);
+    if (!h) return 1;
+    q->h = h;
+  }
+  double v[5];
+  dyn_stations_eval(&q->st, y, v);
+  q->h[2 * q->n] = v[0];
+  q->h[2 * q->n + 1] = v[1];
+  q->n++;
+  return 0;
+}
+
+static int one_run(const dyn_integrator_type *T, gallop_system *s, double W, double J, const double *q0,
+                   const double *dq, const double *qd, const dyn_options *o, qhist *h, dyn_result *res)
+{
+  char err[512];
+  dyn_problem p;
+  h->n = 0;
+  if (dyn_problem_init(&p, s, W, J, q0, dq, qd, err, sizeof err)) {
+    memset(res, 0, sizeof *res);
+    res->failed = 1;
+    snprintf(res->message, sizeof res->message, "%s", err);
+    return 1;
+  }
+  const int rc = dyn_run(T, &p, o, qrecord, h, res);
+  dyn_problem_free(&p);
+  return rc;
+}
+
+static int write_figure(const char *csv)
+{
+  char svg[1024], gp[1024];
+  const size_t l = strlen(csv);
+  if (l < 4 || l + 8 > sizeof svg) return 1;
+  if (!strcmp(csv + l - 4, ".csv")) snprintf(svg, sizeof svg, "%.*s.png", (int)(l - 4), csv);
+  else snprintf(svg, sizeof svg, "%s.png", csv);
+  snprintf(gp, sizeof gp, "%s.gp", csv);
+  FILE *g = fopen(gp, "w");
+  if (!g) return 1;
+  fprintf(g,
+          "# work-precision figure of gallop compare (gnuplot %s)\n"
+          "set terminal pngcairo size 900,650 font 'Sans,12'\n"
+          "set output '%s'\n"
+          "set datafile separator ','\n"
+          "set logscale xy\n"
+          "set format y '10^{%%L}'\n"
+          "set xlabel 'wall time (s)'\n"
+          "set ylabel 'max error of the quarter-span history (m)'\n"
+          "set key top right\n"
+          "set grid\n"
+          "plot for [I in 'ida cvode arkode'] '%s' using "
+          "(strcol(1) eq I && strcol(4) eq 'yes' ? $13 : 1/0):6 with linespoints lw 2 title I\n",
+          gp, svg, csv);
+  fclose(g);
+  char cmd[2200];
+  snprintf(cmd, sizeof cmd, "gnuplot '%s' 2>/dev/null", gp);
+  const int rc = system(cmd);
+  if (rc == 0) printf("figure = %s\n", svg);
+  else fprintf(stderr, "gallop compare: gnuplot failed (script %s)\n", gp);
+  return rc != 0;
+}
+
+int cmd_compare(int argc, char **argv)
+{
+  const char *model_path = NULL, *out = "results/compare.csv", *tols_arg = "1e-3,1e-4,1e-5,1e-6",
+             *integrators = "ida,cvode,arkode", *perturb = NULL;
+  double W = NAN, J = NAN, duration = NAN, output_step = 0.05, atol_scale = 1e-2;
+  int repeat = 1, max_order = 0;
+  for (int i = 2; i < argc; i++) {
+    const char *val = i + 1 < argc ? argv[i + 1] : NULL;
+    if (!strcmp(argv[i], "--out") && val) { out = val; i++; }
+    else if (!strcmp(argv[i], "--wind")) { W = cli_double("--wind", val); i++; }
+    else if (!strcmp(argv[i], "--duration")) { duration = cli_double("--duration", val); i++; }
+    else if (!strcmp(argv[i], "--tolerances") && val) { tols_arg = val; i++; }
+    else if (!strcmp(argv[i], "--integrators") && val) { integrators = val; i++; }
+    else if (!strcmp(argv[i], "--rotary-inertia")) { J = cli_double("--rotary-inertia", val); i++; }
+    else if (!strcmp(argv[i], "--output-step")) { output_step = cli_double("--output-step", val); i++; }
+    else if (!strcmp(argv[i], "--atol-scale")) { atol_scale = cli_double("--atol-scale", val); i++; }
+    else if (!strcmp(argv[i], "--repeat")) { repeat = cli_int("--repeat", val); i++; }
+    else if (!strcmp(argv[i], "--max-order")) { max_order = cli_int("--max-order", val); i++; }
+    else if (!strcmp(argv[i], "--perturb") && val) { perturb = val; i++; }
+    else if (argv[i][0] == '-') { fprintf(stderr, "gallop compare: unknown option '%s'\n%s", argv[i], compare_usage); return 2; }
+    else if (!model_path) model_path = argv[i];
+    else { fprintf(stderr, "gallop compare: unexpected argument '%s'\n", argv[i]); return 2; }
+  }
+  if (!model_path || isnan(duration) || !(duration > 0.0) || !(output_step > 0.0) || !(atol_scale > 0.0) ||
+      repeat < 1) {
+    fputs(compare_usage, stderr);
+    return 2;
+  }
+  double tols[MAX_TOLS];
+  int ntol = 0;
+  {
+    char buf[512];
+    snprintf(buf, sizeof buf, "%s", tols_arg);
+    for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
+      if (ntol == MAX_TOLS) { fprintf(stderr, "gallop compare: at most %d tolerances\n", MAX_TOLS); return 2; }
+      tols[ntol] = cli_double("--tolerances", tok);
+      if (!(tols[ntol] > 0.0)) { fprintf(stderr, "gallop compare: tolerances must be > 0\n"); return 2; }
+      ntol++;
+    }
+  }
+  if (!ntol) { fputs(compare_usage, stderr); return 2; }
+  const dyn_integrator_type *Ts[3];
+  int nT = 0;
+  {
+    char buf[128];
+    snprintf(buf, sizeof buf, "%s", integrators);
+    for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
+      const dyn_integrator_type *T = dyn_integrator_find(tok);
+      if (!T || nT == 3) { fprintf(stderr, "gallop compare: unknown integrator '%s'\n", tok); return 2; }
+      Ts[nT++] = T;
+    }
+  }
+  char mode_name[64] = "";
+  double amp = 0.01;
+  if (perturb && cli_mode_amplitude("compare", perturb, mode_name, sizeof mode_name, &amp)) return 2;
+
+  gallop_model *m = cli_read_model(model_path);
+  if (!m) return 1;
+  if (isnan(W)) W = m->wind_speed;
+  if (isnan(J)) J = m->rotary_inertia;
+  char err[1024];
+  stability_ctx *c = stability_create(m, err, sizeof err);
+  if (!c) { fprintf(stderr, "gallop compare: %s\n", err); model_free(m); return 1; }
+  int status = 0;
+  double *dq = NULL, *qd = NULL;
+  qhist ref = { 0 }, h = { 0 };
+  FILE *f = NULL;
+  if (stability_move_to(c, W)) {
+    fprintf(stderr, "gallop compare: static equilibrium at W = %g m/s: %s\n", W, c->err);
+    status = 1;
+    goto done;
+  }
+  gallop_system *s = c->s;
+  dq = calloc((size_t)s->nq, sizeof *dq);
+  qd = calloc((size_t)s->nq, sizeof *qd);
+  if (!dq || !qd) { status = 1; goto done; }
+  if (amp != 0.0) {
+    modes_result mr;
+    if (modes_compute(c->d, c->q, W, 0, &mr, err, sizeof err)) {
+      fprintf(stderr, "gallop compare: modes at W = %g m/s: %s\n", W, err);
+      status = 1;
+      goto done;
+    }
+    const gallop_mode *md = NULL;
+    if (mode_name[0]) md = modes_find(&mr, mode_name);
+    else {
+      const int k = modes_least_stable(&mr);
+      md = k >= 0 ? &mr.modes[k] : NULL;
+    }
+    if (!md) {
+      fprintf(stderr, "gallop compare: no mode '%s' at W = %g m/s\n", mode_name[0] ? mode_name : "(least stable)", W);
+      modes_result_free(&mr);
+      status = 2;
+      goto done;
+    }
+    snprintf(mode_name, sizeof mode_name, "%s", md->name);
+    const size_t k = (size_t)(md - mr.modes);
+    for (int i = 0; i < s->nq; i++) {
+      const double re = mr.shape_re[k * s->nq + i], im = mr.shape_im[k * s->nq + i];
+      dq[i] = amp * re;
+      qd[i] = amp * (md->sigma * re - md->omega * im);
+    }
+    modes_result_free(&mr);
+  }
+  dyn_stations_init(&ref.st, s, c->q);
+  h.st = ref.st;
+
+  double tmin = tols[0];
+  for (int i = 1; i < ntol; i++) tmin = fmin(tmin, tols[i]);
+  dyn_options o;
+  dyn_options_default(&o);
+  o.duration = duration;
+  o.output_step = output_step;
+  o.max_order = max_order;
+  o.rtol = tmin / 100.0;
+  o.atol = o.rtol * atol_scale;
+  printf("model = %s\n", m->path);
+  printf("wind_speed = %.6g m/s\n", W);
+  damping_print(stdout, &c->fit);
+  if (J > 0.0) printf("equations = ODE: rotary inertia %.6g kg m^2/m, same for every integrator\n", J);
+  else printf("equations = DAE: massless rotations (IDA only; cvode and arkode need --rotary-inertia)\n");
+  printf("perturbation = %s, %.6g m\n", amp != 0.0 ? mode_name : "none", amp);
+  printf("duration = %.6g s\n", duration);
+  printf("atol = rtol * %.3g\n", atol_scale);
+  printf("repeat = %d (smallest wall time kept)\n", repeat);
+  if (max_order > 0) printf("max_order = %d (ida, cvode and the reference; arkode ignores it)\n", max_order);
+  printf("reference = ida, rtol %.3g, atol %.3g\n", o.rtol, o.atol);
+  fflush(stdout);
+  dyn_result res;
+  if (one_run(&dyn_ida, s, W, J, c->q, dq, qd, &o, &ref, &res)) {
+    fprintf(stderr, "gallop compare: the reference run failed: %s\n", res.message);
+    status = 1;
+    goto done;
+  }
+  printf("reference_steps = %ld\n", res.stats.steps);
+  printf("reference_wall_time = %.3f s\n", res.stats.wall_time);
+
+  f = cli_csv_open(out, "integrator,rtol,atol,completed,err_end,err_max,steps,rhs_evals,jac_evals,"
+                   "newton_iters,nonlin_conv_fails,err_test_fails,wall_time", argc, argv);
+  if (!f) { status = 1; goto done; }
+  for (int a = 0; a < nT; a++) {
+    if (Ts[a]->needs_ode && !(J > 0.0)) {
+      printf("%s = skipped (needs rotary inertia)\n", Ts[a]->name);
+      continue;
+    }
+    for (int b = 0; b < ntol; b++) {
+      o.rtol = tols[b];
+      o.atol = tols[b] * atol_scale;
+      int rc = one_run(Ts[a], s, W, J, c->q, dq, qd, &o, &h, &res);
+      for (int r = 1; r < repeat && !rc; r++) {   /* the same run again: keep the fastest */
+        dyn_result again;
+        rc = one_run(Ts[a], s, W, J, c->q, dq, qd, &o, &h, &again);
+        if (again.stats.wall_time < res.stats.wall_time) res.stats.wall_time = again.stats.wall_time;
+      }
+      double emax = 0.0, eend = NAN;
+      const long n = h.n < ref.n ? h.n : ref.n;
+      for (long r = 0; r < n; r++)
+        for (int k = 0; k < 2; k++) emax = fmax(emax, fabs(h.h[2 * r + k] - ref.h[2 * r + k]));
+      if (!rc && h.n == ref.n)
+        eend = fmax(fabs(h.h[2 * (n - 1)] - ref.h[2 * (n - 1)]), fabs(h.h[2 * (n - 1) + 1] - ref.h[2 * (n - 1) + 1]));
+      if (rc) fprintf(stderr, "gallop compare: %s\n", res.message);
+      fprintf(f, "%s,%.3g,%.3g,%s,%.6e,%.6e,%ld,%ld,%ld,%ld,%ld,%ld,%.6f\n", Ts[a]->name, o.rtol, o.atol,
+              rc ? "no" : "yes", eend, emax, res.stats.steps, res.stats.rhs_evals, res.stats.jac_evals,
+              res.stats.newton_iters, res.stats.nonlin_conv_fails, res.stats.err_test_fails, res.stats.wall_time);
+      fflush(f);
+      printf("%s_rtol_%.0e = err_end %.3e m, err_max %.3e m, steps %ld, evaluations %ld, jacobians %ld, "
+             "newton %ld, nonlinear_fails %ld, error_test_fails %ld, wall %.3f s%s\n",
+             Ts[a]->name, o.rtol, eend, emax, res.stats.steps, res.stats.rhs_evals, res.stats.jac_evals,
+             res.stats.newton_iters, res.stats.nonlin_conv_fails, res.stats.err_test_fails, res.stats.wall_time,
+             rc ? " (FAILED)" : "");
+      fflush(stdout);
+    }
+  }
+  if (fclose(f)) status = 1;
+  f = NULL;
+  if (!status) write_figure(out);
+
+done:
+  if (f) fclose(f);
+  free(ref.h);
+  free(h.h);
+  free(dq);
+  free(qd);
+  stability_free(c);
+  model_free(m);
+  return status;
+}

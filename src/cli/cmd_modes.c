@@ -1,0 +1,108 @@
+/*
+ * cmd_modes.c -- `gallop modes MODEL [--wind W] [--count N] [--undamped]
+ * --out FILE`: the modes of the linearization at the static equilibrium at
+ * wind speed W (default: the model's wind.speed), lowest frequency first.
+ *   CSV: index,frequency_hz,damping_ratio,growth_rate,type
+ * stdout: the Rayleigh fit and, for every reported mode, its frequency,
+ * damping ratio and growth rate as `name = value unit` lines (and Irvine's
+ * frequency of the same name for a `cable` model, in still air).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../analysis/stability.h"
+#include "../model/irvine.h"
+#include "cli.h"
+
+/* Irvine's frequency of a mode named family-n, or NAN. */
+static double irvine_hz(const gallop_model *m, const char *name)
+{
+  if (!m->is_cable) return NAN;
+  const double w = m->mass * sqrt(m->gravity[0] * m->gravity[0] + m->gravity[1] * m->gravity[1] +
+                                  m->gravity[2] * m->gravity[2]);
+  const char *dash = strrchr(name, '-');
+  if (!dash) return NAN;
+  const int n = atoi(dash + 1);
+  const size_t len = (size_t)(dash - name);
+  if (n < 1) return NAN;
+  if (len == strlen("out-of-plane") && !strncmp(name, "out-of-plane", len))
+    return irvine_out_of_plane_hz(n, m->span, m->H, m->mass);
+  if (len == strlen("in-plane-antisymmetric") && !strncmp(name, "in-plane-antisymmetric", len))
+    return irvine_antisymmetric_hz(n, m->span, m->H, m->mass);
+  if (len == strlen("in-plane-symmetric") && !strncmp(name, "in-plane-symmetric", len))
+    return irvine_symmetric_hz(n, m->span, m->H, m->mass, irvine_lambda2(m->span, w, m->H, m->EA));
+  return NAN;
+}
+
+int cmd_modes(int argc, char **argv)
+{
+  const char *model_path = NULL, *out = NULL;
+  double W = NAN;
+  int count = 12, undamped = 0;
+  for (int i = 2; i < argc; i++) {
+    if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
+    else if (!strcmp(argv[i], "--wind")) { W = cli_double("--wind", i + 1 < argc ? argv[i + 1] : NULL); i++; }
+    else if (!strcmp(argv[i], "--count")) { count = cli_int("--count", i + 1 < argc ? argv[i + 1] : NULL); i++; }
+    else if (!strcmp(argv[i], "--undamped")) undamped = 1;
+    else if (argv[i][0] == '-') { fprintf(stderr, "gallop modes: unknown option '%s'\n", argv[i]); return 2; }
+    else if (!model_path) model_path = argv[i];
+    else { fprintf(stderr, "gallop modes: unexpected argument '%s'\n", argv[i]); return 2; }
+  }
+  if (!model_path || !out) {
+    fprintf(stderr, "usage: gallop modes MODEL [--wind W] [--count N] [--undamped] --out FILE\n");
+    return 2;
+  }
+  gallop_model *m = cli_read_model(model_path);
+  if (!m) return 1;
+  if (isnan(W)) W = m->wind_speed;
+  char err[1024];
+  stability_ctx *c = stability_create(m, err, sizeof err);
+  if (!c) { fprintf(stderr, "gallop modes: %s\n", err); model_free(m); return 1; }
+  printf("model = %s\n", m->path);
+  damping_print(stdout, &c->fit);
+  int status = 0;
+  modes_result mr;
+  if (stability_move_to(c, W)) {
+    fprintf(stderr, "gallop modes: %s\n", c->err);
+    status = 1;
+  } else if (modes_compute(c->d, c->q, W, undamped, &mr, err, sizeof err)) {
+    fprintf(stderr, "gallop modes: %s\n", err);
+    status = 1;
+  } else {
+    printf("wind_speed = %.6g m/s\n", W);
+    printf("pencil = %s\n", undamped ? "undamped (K, M)" : "A = dR/dy, B = dR/dy'");
+    printf("dae_unknowns = %d\n", c->d->n);
+    printf("infinite_eigenvalues = %d\n", mr.ninfinite);
+    printf("oscillatory_modes = %d\n", mr.noscillatory);
+    int nspur = 0;
+    for (int j = 0; j < mr.nmodes; j++) nspur += mr.modes[j].spurious;
+    printf("massless_rotation_modes = %d\n", nspur);
+    printf("non_oscillatory_modes = %d\n", mr.nmodes - mr.noscillatory - nspur);
+    const int k = modes_least_stable(&mr);
+    if (k >= 0) {
+      printf("max_growth_rate = %.9g 1/s\n", mr.modes[k].sigma);
+      printf("least_stable_mode = %s\n", mr.modes[k].name);
+    }
+    if (mr.nmodes > mr.noscillatory)
+      printf("max_growth_rate_left_out = %.9g 1/s (real eigenvalues and massless-rotation modes)\n",
+             modes_max_real(&mr));
+    FILE *f = cli_csv_open(out, "index,frequency_hz,damping_ratio,growth_rate,type", argc, argv);
+    if (!f) status = 1;
+    const int nrep = count < mr.noscillatory ? count : mr.noscillatory;
+    for (int j = 0; j < nrep; j++) {
+      const gallop_mode *md = &mr.modes[j];
+      if (f) fprintf(f, "%d,%.17g,%.17g,%.17g,%s\n", j + 1, md->freq_hz, md->zeta, md->sigma, md->name);
+      printf("%s = %.6f Hz (damping_ratio %.6f, growth_rate %.6g 1/s", md->name, md->freq_hz, md->zeta, md->sigma);
+      const double ir = W == 0.0 ? irvine_hz(m, md->name) : NAN;
+      if (!isnan(ir)) printf(", Irvine %.6f Hz, %+.3f %%", ir, 100.0 * (md->freq_hz / ir - 1.0));
+      printf(")\n");
+    }
+    if (f && fclose(f)) status = 1;
+    modes_result_free(&mr);
+  }
+  stability_free(c);
+  model_free(m);
+  return status;
+}

@@ -1,0 +1,251 @@
+/*
+ * cmd_run.c -- `gallop run MODEL --wind W --duration T [options] --out FILE`:
+ * time integration from the static equilibrium at W, displaced along a mode.
+ *
+ *   CSV   t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg: displacements
+ *         (m) in the chord frame at the nodes nearest to l/4 and l/2 and the
+ *         midspan twist (deg), all measured from the static equilibrium at W;
+ *         one row per output step, flushed as it is written, so a failed run
+ *         keeps its history.
+ *   stdout `name = value unit` lines: the set-up (integrator, equations,
+ *         damping, perturbation, tolerances) and the solver statistics.
+ *
+ * Start: the still-air equilibrium (where the model's Rayleigh damping is
+ * fitted), continued to W (stability.h), plus the real motion at t = 0 of
+ * the named mode phi e^{st} of the linearization at W (modes.h; largest
+ * translation scaled to AMP): displacement AMP Re(phi), velocity
+ * AMP Re(s phi), so that the linear response is that mode alone.  Default: the least stable mode, 0.01 m.  Should the eigenproblem
+ * fail, the geometric shapes of dyn_mode_shape are used and the summary says
+ * so.  The rotational part of the start is then made consistent (IDACalcIC
+ * for the DAE, a Newton solve of the rotational rows for the ODE).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../analysis/dynamics.h"
+#include "../analysis/stability.h"
+#include "cli.h"
+
+static const char run_usage[] =
+  "usage: gallop run MODEL --wind W --duration T [--integrator ida|cvode|arkode]\n"
+  "                  [--rtol R] [--atol A] [--output-step DT] [--perturb MODE:AMP]\n"
+  "                  [--rotary-inertia J] [--max-step H] [--max-steps N] [--max-order K]\n"
+  "                  --out FILE\n";
+
+typedef struct {
+  FILE *f;
+  dyn_stations st;
+  double maxabs[5];
+  double duration, t_wall0, t_last_progress;
+  int progress, drawn;
+} run_output;
+
+static int run_row(void *ctx, double t, const double *y)
+{
+  run_output *ro = ctx;
+  double h[5];
+  dyn_stations_eval(&ro->st, y, h);
+  fprintf(ro->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t, h[0], h[1], h[2], h[3], h[4]);
+  fflush(ro->f);
+  for (int k = 0; k < 5; k++) ro->maxabs[k] = fmax(ro->maxabs[k], fabs(h[k]));
+  if (ro->progress) {
+    const double now = dyn_clock();
+    if (now - ro->t_wall0 > 2.0 && now - ro->t_last_progress > 0.5) {
+      fprintf(stderr, "\rgallop run: t = %.2f of %.2f s (%3.0f %%), %.1f s elapsed", t, ro->duration,
+              100.0 * t / ro->duration, now - ro->t_wall0);
+      ro->t_last_progress = now;
+      ro->drawn = 1;
+    }
+  }
+  return 0;
+}
+
+int cmd_run(int argc, char **argv)
+{
+  const char *model_path = NULL, *out = NULL, *integrator = "ida", *perturb = NULL;
+  double W = NAN, J = NAN;
+  dyn_options o;
+  dyn_options_default(&o);
+  o.duration = NAN;
+  for (int i = 2; i < argc; i++) {
+    const char *val = i + 1 < argc ? argv[i + 1] : NULL;
+    if (!strcmp(argv[i], "--out") && val) { out = val; i++; }
+    else if (!strcmp(argv[i], "--wind")) { W = cli_double("--wind", val); i++; }
+    else if (!strcmp(argv[i], "--duration")) { o.duration = cli_double("--duration", val); i++; }
+    else if (!strcmp(argv[i], "--integrator") && val) { integrator = val; i++; }
+    else if (!strcmp(argv[i], "--rtol")) { o.rtol = cli_double("--rtol", val); i++; }
+    else if (!strcmp(argv[i], "--atol")) { o.atol = cli_double("--atol", val); i++; }
+    else if (!strcmp(argv[i], "--output-step")) { o.output_step = cli_double("--output-step", val); i++; }
+    else if (!strcmp(argv[i], "--max-step")) { o.max_step = cli_double("--max-step", val); i++; }
+    else if (!strcmp(argv[i], "--max-steps")) { o.max_steps = cli_int("--max-steps", val); i++; }
+    else if (!strcmp(argv[i], "--max-order")) { o.max_order = cli_int("--max-order", val); i++; }
+    else if (!strcmp(argv[i], "--rotary-inertia")) { J = cli_double("--rotary-inertia", val); i++; }
+    else if (!strcmp(argv[i], "--perturb") && val) { perturb = val; i++; }
+    else if (argv[i][0] == '-') { fprintf(stderr, "gallop run: unknown option '%s'\n%s", argv[i], run_usage); return 2; }
+    else if (!model_path) model_path = argv[i];
+    else { fprintf(stderr, "gallop run: unexpected argument '%s'\n", argv[i]); return 2; }
+  }
+  if (!model_path || !out || isnan(o.duration)) { fputs(run_usage, stderr); return 2; }
+  if (!(o.duration > 0.0) || !(o.output_step > 0.0) || !(o.rtol > 0.0) || !(o.atol > 0.0)) {
+    fprintf(stderr, "gallop run: --duration, --output-step, --rtol and --atol must be > 0\n");
+    return 2;
+  }
+  const dyn_integrator_type *T = dyn_integrator_find(integrator);
+  if (!T) { fprintf(stderr, "gallop run: unknown integrator '%s' (ida, cvode, arkode)\n", integrator); return 2; }
+  char mode_name[64] = "";
+  double amp = 0.01;
+  if (perturb && cli_mode_amplitude("run", perturb, mode_name, sizeof mode_name, &amp)) return 2;
+
+  gallop_model *m = cli_read_model(model_path);
+  if (!m) return 1;
+  if (isnan(W)) W = m->wind_speed;
+  if (isnan(J)) J = m->rotary_inertia;
+  if (J < 0.0) { fprintf(stderr, "gallop run: --rotary-inertia must be >= 0\n"); model_free(m); return 2; }
+  char err[1024];
+  stability_ctx *c = stability_create(m, err, sizeof err);
+  if (!c) { fprintf(stderr, "gallop run: %s\n", err); model_free(m); return 1; }
+  int status = 0;
+  double *dq = NULL, *qd = NULL;
+  dyn_problem p;
+  memset(&p, 0, sizeof p);
+  FILE *f = NULL;
+  if (stability_move_to(c, W)) {
+    fprintf(stderr, "gallop run: static equilibrium at W = %g m/s: %s\n", W, c->err);
+    status = 1;
+    goto done;
+  }
+  gallop_system *s = c->s;
+  dq = calloc((size_t)s->nq, sizeof *dq);
+  qd = calloc((size_t)s->nq, sizeof *qd);
+  if (!dq || !qd) { status = 1; goto done; }
+
+  /* the perturbation */
+  const char *source = "eigenmode of the linearization at W (modes.h): x = AMP Re(phi), x' = AMP Re(s phi)";
+  int from_modes = 1;
+  double pert_freq = NAN, pert_sigma = NAN;
+  if (amp != 0.0) {
+    modes_result mr;
+    if (modes_compute(c->d, c->q, W, 0, &mr, err, sizeof err) == 0) {
+      const gallop_mode *md = NULL;
+      if (mode_name[0]) md = modes_find(&mr, mode_name);
+      else {
+        const int k = modes_least_stable(&mr);
+        md = k >= 0 ? &mr.modes[k] : NULL;
+      }
+      if (md) {
+        const int k = (int)(md - mr.modes);
+        snprintf(mode_name, sizeof mode_name, "%s", md->name);
+        pert_freq = md->freq_hz;
+        pert_sigma = md->sigma;
+        /* the real motion of the mode at t = 0: x = Re(phi), x' = Re(s phi) */
+        const double *re = mr.shape_re + (size_t)k * s->nq, *im = mr.shape_im + (size_t)k * s->nq;
+        for (int i = 0; i < s->nq; i++) {
+          dq[i] = amp * re[i];
+          qd[i] = amp * (md->sigma * re[i] - md->omega * im[i]);
+        }
+      } else if (mode_name[0]) {
+        fprintf(stderr, "gallop run: no mode named '%s' at W = %g m/s (gallop modes lists them)\n",
+                mode_name, W);
+        modes_result_free(&mr);
+        status = 2;
+        goto done;
+      } else {
+        fprintf(stderr, "gallop run: no oscillatory mode found\n");
+        modes_result_free(&mr);
+        status = 1;
+        goto done;
+      }
+      modes_result_free(&mr);
+    } else {
+      fprintf(stderr, "gallop run: modes at W = %g m/s failed (%s); using the geometric shape\n", W, err);
+      if (!mode_name[0]) snprintf(mode_name, sizeof mode_name, "in-plane-antisymmetric-1");
+      if (dyn_mode_shape(s, c->q, mode_name, amp, dq, err, sizeof err)) {
+        fprintf(stderr, "gallop run: %s\n", err);
+        status = 2;
+        goto done;
+      }
+      source = "geometric shape (dyn_mode_shape fallback), at rest";
+      from_modes = 0;
+    }
+  }
+
+  if (dyn_problem_init(&p, s, W, J, c->q, dq, from_modes ? qd : NULL, err, sizeof err)) {
+    fprintf(stderr, "gallop run: %s\n", err);
+    status = 1;
+    goto done;
+  }
+  f = cli_csv_open(out, "t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg", argc, argv);
+  if (!f) { status = 1; goto done; }
+
+  printf("model = %s\n", m->path);
+  printf("integrator = %s\n", T->name);
+  printf("method = %s\n", T->method);
+  if (p.form == DYN_FORM_DAE)
+    printf("equations = DAE: massless rotations, y = [q; v], %d unknowns\n", p.n);
+  else
+    printf("equations = ODE: rotary inertia %.6g kg m^2/m (isotropic, lumped), z = [q; v; omega], %d unknowns\n",
+           J, p.n);
+  printf("wind_speed = %.6g m/s\n", W);
+  damping_print(stdout, &c->fit);
+  if (amp != 0.0) {
+    printf("perturbation = %s, %.6g m at its largest translation\n", mode_name, amp);
+    printf("perturbation_source = %s\n", source);
+    if (!isnan(pert_freq))
+      printf("perturbation_mode = %.6f Hz, growth rate %.6g 1/s\n", pert_freq, pert_sigma);
+  } else
+    printf("perturbation = none\n");
+  run_output ro;
+  memset(&ro, 0, sizeof ro);
+  ro.f = f;
+  dyn_stations_init(&ro.st, s, c->q);
+  ro.duration = o.duration;
+  ro.progress = cli_progress_enabled();
+  ro.t_wall0 = dyn_clock();
+  printf("stations = node %d (quarter span), node %d (midspan)\n", ro.st.quarter, ro.st.mid);
+  printf("static_twist_mid = %.6f deg\n", ro.st.twist0_deg);
+  printf("rtol = %.3g\n", o.rtol);
+  printf("atol = %.3g (every component)\n", o.atol);
+  printf("output_step = %.6g s\n", o.output_step);
+  printf("duration = %.6g s\n", o.duration);
+  if (o.max_order > 0) printf("max_order = %d%s\n", o.max_order, T == &dyn_arkode ? " (ignored by arkode)" : "");
+  fflush(stdout);
+
+  dyn_result res;
+  const int rc = dyn_run(T, &p, &o, run_row, &ro, &res);
+  if (ro.drawn) fputc('\n', stderr);
+  if (rc) {
+    fprintf(stderr, "gallop run: %s\n", res.message);
+    status = 1;
+  }
+  printf("completed = %s\n", rc ? "no" : "yes");
+  if (rc) {
+    printf("failed_at = %.9g s\n", res.t);
+    printf("return_code = %d\n", res.rc);
+  }
+  printf("time_reached = %.9g s\n", res.t);
+  printf("rows = %ld\n", res.rows);
+  printf("steps = %ld\n", res.stats.steps);
+  printf("%s = %ld\n", T == &dyn_ida ? "residual_evaluations" : "rhs_evaluations", res.stats.rhs_evals);
+  printf("jacobian_evaluations = %ld\n", res.stats.jac_evals);
+  printf("newton_iterations = %ld\n", res.stats.newton_iters);
+  printf("nonlinear_convergence_failures = %ld\n", res.stats.nonlin_conv_fails);
+  printf("error_test_failures = %ld\n", res.stats.err_test_fails);
+  printf("last_step = %.3e s\n", res.stats.last_step);
+  printf("wall_time = %.3f s\n", res.stats.wall_time);
+  printf("max_abs_y_quarter = %.6e m\n", ro.maxabs[0]);
+  printf("max_abs_z_quarter = %.6e m\n", ro.maxabs[1]);
+  printf("max_abs_y_mid = %.6e m\n", ro.maxabs[2]);
+  printf("max_abs_z_mid = %.6e m\n", ro.maxabs[3]);
+  printf("max_abs_twist_mid = %.6f deg\n", ro.maxabs[4]);
+
+done:
+  if (f && fclose(f)) status = status ? status : 1;
+  dyn_problem_free(&p);
+  free(dq);
+  free(qd);
+  stability_free(c);
+  model_free(m);
+  return status;
+}
