@@ -36,9 +36,23 @@ for s in S1 S3; do
     done
   done
 done
+for s in S1 S2 S3; do
+  say "growth rate along the static branch of $s, W = 0..30 m/s"
+  "$GALLOP" stability "models/benchmark/$s.cfg" --wind-range 0:30:0.25 --out "$out/stability_$s.csv" > /dev/null
+  say "onset and restabilization speeds of $s (NLopt)"
+  "$GALLOP" onset "models/benchmark/$s.cfg" --wind-range 0:30 --out "$out/onset_$s.csv" > "$tmp/onset_$s.txt"
+done
+{
+  echo "scenario,event,wind_speed,mode"
+  for s in S1 S2 S3; do
+    awk -v s="$s" '/^(onset|restabilization) = [0-9]/ { m = $6; gsub(/[(,]/, "", m); printf "%s,%s,%s,%s\n", s, $1, $3, m }
+                   /^onset = none/ { printf "%s,none,,\n", s }' "$tmp/onset_$s.txt"
+  done
+} > "$out/onset_table.csv"
 say "drawing the figures (gnuplot)"
 gnuplot scripts/fig2.gp
 gnuplot scripts/fig3.gp
+gnuplot scripts/fig_growth.gp
 rm -rf "$tmp"
 say "done in $(( $(date +%s) - start )) s"
 echo "make paper took $(( $(date +%s) - start )) s"
