@@ -63,15 +63,14 @@ static double column_error(int n, const sunindextype *colptr, const sunindextype
   return worst;
 }
 
-/* Note: the states are those of the still-air benchmark (W = 0).  In wind
- * the assembly's own dF/dqdot of the aerodynamic element disagrees with
- * finite differences (gallop static models/benchmark/S1.cfg --wind 10
- * --check-jacobian: 2.6e-3 at the time of writing), which these layers take
- * as given; tests/test_system.c and test_aero.c are where that belongs. */
-Test(dynamics, dae_jacobian_matches_finite_differences)
+/* The DAE Jacobians at a random state near the equilibrium of `path` at
+ * wind speed W, with a Rayleigh damping installed.  The velocity columns
+ * take a larger step in wind: the aerodynamic forces vary on the scale of
+ * W, and a tiny step would drown in the round-off of the axial forces. */
+static void dae_fd_check(const char *path, double W, double tpert)
 {
   solved_model sm;
-  tu_solve("models/benchmark/benchmark.cfg", 0.0, &sm);
+  tu_solve(path, W, &sm);
   gallop_system *s = sm.s;
   install_damping(s, sm.q, 0.02, 3e-3);
   gallop_dae *d = dae_create(s);
@@ -81,7 +80,7 @@ Test(dynamics, dae_jacobian_matches_finite_differences)
   unsigned long seed = 99;
   for (int i = 0; i < n; i++) {
     const int trans = i >= nq || s->is_trans[i];
-    y[i] = (i < nq ? sm.q[i] : 0.0) + (i < nq ? (trans ? 0.01 * L : 0.2) : 1.0) * tu_rand(&seed);
+    y[i] = (i < nq ? sm.q[i] : 0.0) + (i < nq ? (trans ? tpert * L : 0.2) : 1.0) * tu_rand(&seed);
     yp[i] = (trans ? 1.0 : 0.2) * tu_rand(&seed);
   }
   double *A = malloc((size_t)d->nnz * sizeof *A), *B = malloc((size_t)d->nnz * sizeof *B);
@@ -90,27 +89,30 @@ Test(dynamics, dae_jacobian_matches_finite_differences)
   double *fdJ = malloc((size_t)n * n * sizeof *fdJ);
   double *rp = malloc((size_t)n * sizeof *rp), *rm = malloc((size_t)n * sizeof *rm);
   const double cj = 37.0;
-  cr_assert_eq(dae_jacobians(d, y, yp, 0.0, NULL, A, B), 0);
-  cr_assert_eq(dae_jacobian(d, y, yp, 0.0, cj, J), 0);
+  cr_assert_eq(dae_jacobians(d, y, yp, W, NULL, A, B), 0);
+  cr_assert_eq(dae_jacobian(d, y, yp, W, cj, J), 0);
   for (int j = 0; j < n; j++) {
-    const double h = 1e-6 * ((j < nq && s->is_trans[j]) ? L : 1.0);
+    const double h = j >= nq ? 1e-4 * fmax(1.0, W) : 1e-6 * ((s->is_trans[j]) ? L : 1.0);
     const double y0 = y[j], yp0 = yp[j];
-    y[j] = y0 + h; dae_residual(d, y, yp, 0.0, rp);
-    y[j] = y0 - h; dae_residual(d, y, yp, 0.0, rm);
+    y[j] = y0 + h; dae_residual(d, y, yp, W, rp);
+    y[j] = y0 - h; dae_residual(d, y, yp, W, rm);
     y[j] = y0;
     for (int i = 0; i < n; i++) fdA[(size_t)j * n + i] = (rp[i] - rm[i]) / (2 * h);
-    yp[j] = yp0 + h; dae_residual(d, y, yp, 0.0, rp);
-    yp[j] = yp0 - h; dae_residual(d, y, yp, 0.0, rm);
+    /* R is linear in yp (mass, damping, kinematics): a large step is exact
+     * and keeps the round-off of the axial forces out of the quotient */
+    const double hp = 1e3 * h;
+    yp[j] = yp0 + hp; dae_residual(d, y, yp, W, rp);
+    yp[j] = yp0 - hp; dae_residual(d, y, yp, W, rm);
     yp[j] = yp0;
-    for (int i = 0; i < n; i++) fdB[(size_t)j * n + i] = (rp[i] - rm[i]) / (2 * h);
+    for (int i = 0; i < n; i++) fdB[(size_t)j * n + i] = (rp[i] - rm[i]) / (2 * hp);
     /* J: y and yp moved together, yp by c_j times the step */
-    y[j] = y0 + h; yp[j] = yp0 + cj * h; dae_residual(d, y, yp, 0.0, rp);
-    y[j] = y0 - h; yp[j] = yp0 - cj * h; dae_residual(d, y, yp, 0.0, rm);
+    y[j] = y0 + h; yp[j] = yp0 + cj * h; dae_residual(d, y, yp, W, rp);
+    y[j] = y0 - h; yp[j] = yp0 - cj * h; dae_residual(d, y, yp, W, rm);
     y[j] = y0; yp[j] = yp0;
     for (int i = 0; i < n; i++) fdJ[(size_t)j * n + i] = (rp[i] - rm[i]) / (2 * h);
   }
   int wc;
-  cr_log_info("DAE Jacobian FD errors: dR/dy %.2e, dR/dy' %.2e, J %.2e",
+  cr_log_info("%s at W = %g: DAE Jacobian FD errors: dR/dy %.2e, dR/dy' %.2e, J %.2e", path, W,
               column_error(n, d->colptr, d->rowind, A, fdA, &wc), column_error(n, d->colptr, d->rowind, B, fdB, &wc),
               column_error(n, d->colptr, d->rowind, J, fdJ, &wc));
   const double eA = column_error(n, d->colptr, d->rowind, A, fdA, &wc);
@@ -121,12 +123,22 @@ Test(dynamics, dae_jacobian_matches_finite_differences)
   cr_expect_lt(eJ, 1e-6, "dR/dy + cj dR/dy': relative error %.3e in column %d", eJ, wc);
   /* the damping made every rotation differential */
   double *id = malloc((size_t)n * sizeof *id);
-  dae_variable_ids(d, y, 0.0, id);
+  dae_variable_ids(d, y, W, id);
   for (int i = 0; i < n; i++) cr_expect_eq(id[i], 1.0);
   free(id);
   free(y); free(yp); free(A); free(B); free(J); free(fdA); free(fdB); free(fdJ); free(rp); free(rm);
   dae_free(d);
   tu_free(&sm);
+}
+
+Test(dynamics, dae_jacobian_matches_finite_differences)
+{
+  dae_fd_check("models/benchmark/benchmark.cfg", 0.0, 0.01);
+}
+
+Test(dynamics, dae_jacobian_matches_finite_differences_in_wind)
+{
+  dae_fd_check("models/benchmark/S2.cfg", 10.0, 0.002);
 }
 
 Test(dynamics, tinv_derivative_matches_finite_differences)
