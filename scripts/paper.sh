@@ -49,6 +49,9 @@ done
                    /^onset = none/ { printf "%s,none,,\n", s }' "$tmp/onset_$s.txt"
   done
 } > "$out/onset_table.csv"
+say "integrators: work-precision comparison on S1 at 10 m/s (60 s, rotary inertia 2e-3)"
+"$GALLOP" compare models/benchmark/S1.cfg --wind 10 --duration 60 --rotary-inertia 2e-3 \
+  --out "$out/compare_S1_W10.csv" > /dev/null
 say "drawing the figures (gnuplot)"
 gnuplot scripts/fig2.gp
 gnuplot scripts/fig3.gp
