@@ -52,10 +52,65 @@ done
 say "integrators: work-precision comparison on S1 at 10 m/s (60 s, rotary inertia 2e-3)"
 "$GALLOP" compare models/benchmark/S1.cfg --wind 10 --duration 60 --rotary-inertia 2e-3 \
   --out "$out/compare_S1_W10.csv" > /dev/null
+# Figure 4 and the paper's comparison (issue 6): settled galloping amplitude
+# at l/4 against W, each speed started from the previous one, up then back
+# down (gallop sweep, IDA).  S2 and S3 do not gallop with the representative
+# coefficients, so S3 is also swept at its worst ice angle (the angle that
+# minimizes its linear onset, docs/stability.md).  Two jobs, for 2 cores.
+S3_WORST_ANGLE=77.26
+sweep_one() {  # tag model range [extra options...]
+  local tag=$1 model=$2 range=$3; shift 3
+  say "Figure 4: amplitude sweep of $tag, W = $range m/s, up and down"
+  "$GALLOP" sweep "$model" --wind-range "$range" --direction both "$@" \
+    --out "$out/fig4_$tag.csv" --trajectory "$out/fig4_${tag}_traj.csv" > "$tmp/sweep_$tag.txt"
+  say "Figure 4: $tag done ($(grep -c ',periodic$' "$out/fig4_$tag.csv") periodic, $(grep -c ',rest$' "$out/fig4_$tag.csv") at rest)"
+}
+worst_cfg="$tmp/S3_worst.cfg"
+sed -e "s/angle        = 0.0; /angle        = $S3_WORST_ANGLE;/" -e "s#\"../aero/#\"$PWD/models/aero/#" \
+    models/benchmark/S3.cfg > "$worst_cfg"
+grep -q "angle        = $S3_WORST_ANGLE;" "$worst_cfg" || { say "error: could not set the ice angle of S3"; exit 1; }
+say "linear onset of S3 at the ice angle $S3_WORST_ANGLE deg (NLopt)"
+"$GALLOP" onset "$worst_cfg" --wind-range 0:30 --out "$tmp/onset_S3_worst.csv" > "$tmp/onset_S3_worst.txt"
+sweep_start=$(date +%s)
+sweep_one S1 models/benchmark/S1.cfg 0:25:1 &
+job1=$!
+( sweep_one S3_worst "$worst_cfg" 8:15:0.5 --t-max 1500
+  sweep_one S2 models/benchmark/S2.cfg 0:25:1
+  sweep_one S3 models/benchmark/S3.cfg 0:25:1 ) &
+job2=$!
+wait "$job1"
+wait "$job2"
+# The comparison, from the sweeps: critical speed = the first speed of the
+# upward sweep that is not at rest (the seed grows); stable galloping = the
+# speeds with a settled (periodic or quasi-periodic) motion in either
+# direction, its range = last - first of them; the largest amplitude among
+# them; the linear onset and restabilization beside them.
+{
+  echo "case,eccentricity_mm,aero_moment,ice_angle_deg,critical_speed,linear_onset,first_stable_galloping,last_stable_galloping,stable_galloping_range,max_amplitude,max_amplitude_wind,linear_restabilization"
+  for c in "S1,0,no,0" "S2,1.68,yes,0" "S3,1.68,no,0" "S3_worst,1.68,no,$S3_WORST_ANGLE"; do
+    tag=${c%%,*}
+    case $tag in
+      S3_worst) lin=$(awk '/^onset = [0-9]/ && !o { o = $3 } /^restabilization = [0-9]/ && !r { r = $3 } END { printf "%s,%s", o, r }' "$tmp/onset_S3_worst.txt") ;;
+      *) lin=$(awk -F, -v s="$tag" '$1 == s && $2 == "onset" && !o { o = $3 } $1 == s && $2 == "restabilization" && !r { r = $3 } END { printf "%s,%s", o, r }' "$out/onset_table.csv") ;;
+    esac
+    awk -F, -v c="$c" -v lin="$lin" 'NR > 1 && $2 == "up" && $7 != "rest" && crit == "" { crit = $1 }
+      NR > 1 && ($7 == "periodic" || $7 == "quasi-periodic") {
+        if (first == "" || $1 + 0 < first + 0) first = $1
+        if (last == "" || $1 + 0 > last + 0) last = $1
+        if ($3 + 0 > amax + 0) { amax = $3; wmax = $1 } }
+      END { split(lin, L, ",")
+            if (crit == "") crit = "none"
+            if (first == "") printf "%s,%s,%s,none,none,0,0,,%s\n", c, crit, L[1], L[2]
+            else printf "%s,%s,%s,%s,%s,%s,%.4f,%s,%s\n", c, crit, L[1], first, last, last - first, amax, wmax, L[2] }' \
+      "$out/fig4_$tag.csv"
+  done
+} > "$out/fig4_comparison.csv"
+say "Figure 4 sweeps took $(( $(date +%s) - sweep_start )) s"
 say "drawing the figures (gnuplot)"
 gnuplot scripts/fig2.gp
 gnuplot scripts/fig3.gp
 gnuplot scripts/fig_growth.gp
+gnuplot scripts/fig4.gp
 rm -rf "$tmp"
 say "done in $(( $(date +%s) - start )) s"
 echo "make paper took $(( $(date +%s) - start )) s"

@@ -17,6 +17,7 @@ int cmd_stability(int argc, char **argv);
 int cmd_onset(int argc, char **argv);
 int cmd_run(int argc, char **argv);
 int cmd_compare(int argc, char **argv);
+int cmd_sweep(int argc, char **argv);
 
 /* Read a model or print the reader's message and return NULL. */
 gallop_model *cli_read_model(const char *path);

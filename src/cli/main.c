@@ -60,6 +60,17 @@ static const char usage[] =
   "      --rotary-inertia J, --perturb MODE:AMP, --output-step DT, --max-order K\n"
   "                            as for run\n"
   "      --out FILE            default results/compare.csv\n"
+  "  sweep MODEL --wind-range A:B:STEP --out FILE [options]\n"
+  "                          settled galloping amplitude at l/4 against W, each speed\n"
+  "                          started from the previous one (IDA); CSV wind_speed,\n"
+  "                          direction,amplitude_quarter,amplitude_quarter_y,\n"
+  "                          amplitude_quarter_z,period,state\n"
+  "      --direction up|down|both   (default up; both: up, then back down)\n"
+  "      --trajectory FILE     the last cycles of the l/4 orbit at each speed\n"
+  "      --t-max T             time limit per speed, s (default 3000)\n"
+  "      --cycles N --tol R    settled: amplitude change <= R over N cycles (5, 2e-3)\n"
+  "      --rest-amplitude A    rest below A, m (1e-4); --seed-amplitude A (0.01 m)\n"
+  "      --ice-angle DEG       override the model's ice angle\n"
   "  help                    this text\n"
   "\n"
   "Output: summaries as `name = value unit` lines on stdout; CSV files with one\n"
@@ -78,6 +89,7 @@ int main(int argc, char **argv)
   if (!strcmp(argv[1], "onset")) return cmd_onset(argc, argv);
   if (!strcmp(argv[1], "run")) return cmd_run(argc, argv);
   if (!strcmp(argv[1], "compare")) return cmd_compare(argc, argv);
+  if (!strcmp(argv[1], "sweep")) return cmd_sweep(argc, argv);
   fprintf(stderr, "gallop: unknown command '%s' (gallop help lists them)\n", argv[1]);
   return 2;
 }

@@ -1,0 +1,176 @@
+/*
+ * cmd_sweep.c -- `gallop sweep MODEL --wind-range A:B:STEP [--direction
+ * up|down|both] --out FILE [options]`: the settled galloping amplitude at
+ * l/4 against the wind speed, each speed started from the previous one's
+ * final state (sweep.h says how states are carried and when a motion counts
+ * as settled).
+ *
+ *   CSV    wind_speed,direction,amplitude_quarter,amplitude_quarter_y,
+ *          amplitude_quarter_z,period,state -- one row per speed, flushed as
+ *          written, so an interrupted sweep keeps the speeds finished.
+ *   --trajectory FILE  wind_speed,direction,t,y_quarter,z_quarter: the last
+ *          cycles of the l/4 orbit at each speed.
+ *   stdout summary `name = value unit` lines: first and last galloping
+ *          speeds of each direction, the largest amplitude, state counts.
+ *   stderr one progress line per speed when stderr is a terminal.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../analysis/onset.h"
+#include "../analysis/sweep.h"
+#include "cli.h"
+
+static const char sweep_usage[] =
+  "usage: gallop sweep MODEL --wind-range A:B:STEP [--direction up|down|both] --out FILE\n"
+  "                    [--trajectory FILE] [--t-max T] [--cycles N] [--tol R]\n"
+  "                    [--rest-amplitude A] [--seed-amplitude A] [--output-step DT]\n"
+  "                    [--rtol R] [--atol A] [--ice-angle DEG]\n";
+
+typedef struct {
+  double first, last, amax, amax_W;
+  int n[4];
+} dir_summary;
+
+static int run_dir(sweep_ctx *c, double A, double B, double S, int dir, FILE *f, FILE *ft,
+                   dir_summary *ds, int progress, char *err, size_t errlen)
+{
+  const int n = (int)floor((B - A) / S + 1e-9) + 1;
+  ds->first = ds->last = NAN;
+  ds->amax = 0.0;
+  ds->amax_W = NAN;
+  for (int k = 0; k < n; k++) {
+    const double W = dir > 0 ? A + k * S : A + (n - 1 - k) * S;
+    sweep_point pt;
+    if (sweep_speed(c, W, dir, &pt, err, errlen)) return 1;
+    const char *dn = dir > 0 ? "up" : "down";
+    fprintf(f, "%.10g,%s,%.10g,%.10g,%.10g,%.10g,%s\n", W, dn, pt.amplitude, pt.amplitude_y,
+            pt.amplitude_z, pt.period, sweep_state_name(pt.state));
+    fflush(f);
+    if (ft) {
+      for (int i = 0; i < pt.ntraj; i++)
+        fprintf(ft, "%.10g,%s,%.10g,%.10g,%.10g\n", W, dn, pt.traj_t[i], pt.traj_y[i], pt.traj_z[i]);
+      fflush(ft);
+    }
+    ds->n[pt.state]++;
+    if (pt.state != SWEEP_REST) {
+      if (isnan(ds->first) || W < ds->first) ds->first = W;
+      if (isnan(ds->last) || W > ds->last) ds->last = W;
+      if (pt.amplitude > ds->amax) { ds->amax = pt.amplitude; ds->amax_W = W; }
+    }
+    if (progress)
+      fprintf(stderr, "gallop sweep: %s %2d/%d W = %6.3f m/s  %-14s A = %.4g m  T = %.4g s  "
+                      "(%.0f s simulated, %d cycles, %.1f s)\n",
+              dn, k + 1, n, W, sweep_state_name(pt.state), pt.amplitude, pt.period, pt.t_end,
+              pt.ncycles, pt.wall);
+  }
+  return 0;
+}
+
+static void print_summary(const char *dn, const dir_summary *ds)
+{
+  printf("%s_states = rest %d, periodic %d, quasi-periodic %d, not-settled %d\n", dn, ds->n[0],
+         ds->n[1], ds->n[2], ds->n[3]);
+  if (isnan(ds->first)) {
+    printf("%s_first_galloping = none m/s\n", dn);
+    return;
+  }
+  printf("%s_first_galloping = %.6g m/s\n", dn, ds->first);
+  printf("%s_last_galloping = %.6g m/s\n", dn, ds->last);
+  printf("%s_galloping_range = %.6g m/s\n", dn, ds->last - ds->first);
+  printf("%s_max_amplitude = %.6g m (at %.6g m/s)\n", dn, ds->amax, ds->amax_W);
+}
+
+int cmd_sweep(int argc, char **argv)
+{
+  const char *model_path = NULL, *out = NULL, *traj = NULL, *range = NULL, *direction = "up";
+  double ice_angle = NAN;
+  sweep_options o;
+  sweep_options_default(&o);
+  for (int i = 2; i < argc; i++) {
+    const char *val = i + 1 < argc ? argv[i + 1] : NULL;
+    if (!strcmp(argv[i], "--out") && val) { out = val; i++; }
+    else if (!strcmp(argv[i], "--trajectory") && val) { traj = val; i++; }
+    else if (!strcmp(argv[i], "--wind-range") && val) { range = val; i++; }
+    else if (!strcmp(argv[i], "--direction") && val) { direction = val; i++; }
+    else if (!strcmp(argv[i], "--t-max")) { o.t_max = cli_double("--t-max", val); i++; }
+    else if (!strcmp(argv[i], "--cycles")) { o.cycles = cli_int("--cycles", val); i++; }
+    else if (!strcmp(argv[i], "--tol")) { o.tol = cli_double("--tol", val); i++; }
+    else if (!strcmp(argv[i], "--rest-amplitude")) { o.rest_amplitude = cli_double("--rest-amplitude", val); i++; }
+    else if (!strcmp(argv[i], "--seed-amplitude")) { o.seed_amplitude = cli_double("--seed-amplitude", val); i++; }
+    else if (!strcmp(argv[i], "--output-step")) { o.output_step = cli_double("--output-step", val); i++; }
+    else if (!strcmp(argv[i], "--rtol")) { o.rtol = cli_double("--rtol", val); i++; }
+    else if (!strcmp(argv[i], "--atol")) { o.atol = cli_double("--atol", val); i++; }
+    else if (!strcmp(argv[i], "--ice-angle")) { ice_angle = cli_double("--ice-angle", val); i++; }
+    else if (argv[i][0] == '-') { fprintf(stderr, "gallop sweep: unknown option '%s'\n%s", argv[i], sweep_usage); return 2; }
+    else if (!model_path) model_path = argv[i];
+    else { fprintf(stderr, "gallop sweep: unexpected argument '%s'\n", argv[i]); return 2; }
+  }
+  if (!model_path || !out || !range) { fputs(sweep_usage, stderr); return 2; }
+  double A, B, S;
+  char tail;
+  if (sscanf(range, "%lf:%lf:%lf%c", &A, &B, &S, &tail) != 3 || !(S > 0) || B < A || A < 0) {
+    fprintf(stderr, "gallop sweep: --wind-range '%s' must be A:B:STEP with 0 <= A <= B, STEP > 0\n", range);
+    return 2;
+  }
+  const int up = !strcmp(direction, "up") || !strcmp(direction, "both");
+  const int down = !strcmp(direction, "down") || !strcmp(direction, "both");
+  if (!up && !down) { fprintf(stderr, "gallop sweep: --direction must be up, down or both\n"); return 2; }
+  if (!(o.t_max > 0) || o.cycles < 1 || !(o.tol > 0) || !(o.output_step > 0) || !(o.rtol > 0) ||
+      !(o.atol > 0) || !(o.rest_amplitude >= 0) || !(o.seed_amplitude > 0)) {
+    fprintf(stderr, "gallop sweep: --t-max, --cycles, --tol, --seed-amplitude, --output-step, --rtol, --atol must be > 0\n");
+    return 2;
+  }
+  gallop_model *m = cli_read_model(model_path);
+  if (!m) return 1;
+  if (!isnan(ice_angle)) onset_set_ice_angle(m, ice_angle);
+  char err[1024];
+  sweep_ctx *c = sweep_create(m, &o, err, sizeof err);
+  if (!c) { fprintf(stderr, "gallop sweep: %s\n", err); model_free(m); return 1; }
+  int status = 0;
+  FILE *ft = NULL;
+  FILE *f = cli_csv_open(out, "wind_speed,direction,amplitude_quarter,amplitude_quarter_y,amplitude_quarter_z,period,state",
+                         argc, argv);
+  if (!f) { status = 1; goto done; }
+  if (traj) {
+    ft = cli_csv_open(traj, "wind_speed,direction,t,y_quarter,z_quarter", argc, argv);
+    if (!ft) { status = 1; goto done; }
+  }
+  printf("model = %s\n", m->path);
+  if (!isnan(ice_angle)) printf("ice_angle = %.6g deg\n", ice_angle);
+  printf("wind_range = %g:%g:%g m/s, direction %s\n", A, B, S, direction);
+  printf("integrator = ida (DAE, massless rotations), rtol %.3g, atol %.3g, output step %.3g s\n", o.rtol,
+         o.atol, o.output_step);
+  printf("settle = amplitude change <= %.3g over %d cycles, rest below %.3g m, time limit %.6g s per speed\n",
+         o.tol, o.cycles, o.rest_amplitude, o.t_max);
+  printf("seed = least stable mode, %.3g m\n", o.seed_amplitude);
+  damping_print(stdout, &sweep_stability(c)->fit);
+  fflush(stdout);
+  const int progress = cli_progress_enabled();
+  const double t0 = dyn_clock();
+  dir_summary su, sd;
+  memset(&su, 0, sizeof su);
+  memset(&sd, 0, sizeof sd);
+  if (up && run_dir(c, A, B, S, +1, f, ft, &su, progress, err, sizeof err)) {
+    fprintf(stderr, "gallop sweep: %s\n", err);
+    status = 1;
+    goto done;
+  }
+  if (down && run_dir(c, A, B, S, -1, f, ft, &sd, progress, err, sizeof err)) {
+    fprintf(stderr, "gallop sweep: %s\n", err);
+    status = 1;
+    goto done;
+  }
+  if (up) print_summary("up", &su);
+  if (down) print_summary("down", &sd);
+  printf("wall_time = %.2f s\n", dyn_clock() - t0);
+
+done:
+  if (f && fclose(f)) status = status ? status : 1;
+  if (ft && fclose(ft)) status = status ? status : 1;
+  sweep_free(c);
+  model_free(m);
+  return status;
+}
