@@ -11,11 +11,11 @@ CFLAGS   += -std=c11 -Wall -Wextra -D_DEFAULT_SOURCE -I/usr/include/suitesparse 
 LDLIBS   := -lsundials_idas -lsundials_cvode -lsundials_arkode -lsundials_kinsol \
             -lsundials_sunlinsolklu -lsundials_sunlinsoldense -lsundials_sunmatrixsparse \
             -lsundials_sunmatrixdense -lsundials_nvecserial -lsundials_generic \
-            -lklu -lnlopt -llapack -lblas -lconfig -lgsl -lgslcblas -lm
+            -lklu -larpack -lnlopt -llapack -lblas -lconfig -lgsl -lgslcblas -lm
 
 BUILD    := build
 DEBS     := gcc libc6-dev libsundials-dev libsuitesparse-dev libnlopt-dev liblapack-dev libconfig-dev \
-            libgsl-dev gnuplot-nox libcriterion-dev
+            libgsl-dev gnuplot-nox libcriterion-dev libarpack2-dev
 
 LIB_SRC  := $(filter-out src/cli/%,$(wildcard src/*/*.c))
 LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/%.o)

@@ -11,7 +11,29 @@
  *                its static equilibrium in a 10 m/s wind;
  *   klu          one KLU refactorization + one solve of K (what a full
  *                Newton iteration costs on top of the assembly);
- *   continuation S1 from 0 to 25 m/s in 0.5 m/s steps (51 points).
+ *   continuation S1 from 0 to 25 m/s in 0.5 m/s steps (51 points);
+ *   growth_rate_sweep  stability_create (still-air equilibrium, Rayleigh
+ *                fit) + stability_sweep of S1 over the same 51 wind speeds
+ *                (continuation + dense pencil at every point);
+ *   dyn_*        600 s of S1 at 10 m/s, rtol 1e-6, from the least stable
+ *                mode (0.01 m), as `gallop run`: IDA on the massless-rotation
+ *                DAE, and IDA, CVODE and ARKODE on the rotary-inertia ODE
+ *                with the same J = 2e-3 kg m^2/m (DYN_ARKODE_DURATION
+ *                may shorten ARKODE's run); steps, Jacobian
+ *                evaluations, wall time, ratio to real time;
+ *   jacobian_*   IDA on the DAE with SUNLinSol_Dense and IDA's internal
+ *                difference-quotient Jacobian against SUNLinSol_KLU with
+ *                the analytic one, S1 on N = 16, 64, 256 elements, the two
+ *                back to back on the same duration (shorter for larger N,
+ *                see dense_duration: the ratio is what counts);
+ *   eigen_*      the least stable modes at 10 m/s: dense pencil (modes.h,
+ *                dggev) against shift-invert Arnoldi (modes_arpack.h) for
+ *                S1 on N = 64 ... 1024 elements (dense up to N = 256).
+ *
+ * An optional second argument selects sections by name (comma separated:
+ * scaling, continuation, sweep, dynamics, jacobian, eigen; the CSV then
+ * goes to /tmp/gallop_bench_partial.csv); the default runs all, writes
+ * bench/results.csv and is what docs/performance.md reports.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
@@ -25,6 +47,9 @@
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include "analysis/continuation.h"
+#include "analysis/dynamics.h"
+#include "analysis/modes_arpack.h"
+#include "analysis/stability.h"
 #include "analysis/static_solve.h"
 #include "system/system.h"
 
@@ -36,6 +61,7 @@ static double now(void)
 }
 
 static FILE *csv;
+static double residual_s[5];   /* residual-only time per call, by scaling index */
 
 static void record(const char *bench, int n, const char *metric, double value, const char *unit)
 {
@@ -70,6 +96,88 @@ static gallop_model *s1_with(int n, const char *root)
   return m;
 }
 
+/* S1 exactly as models/benchmark/S1.cfg (aero elements N/2, its Rayleigh
+ * damping) meshed with n elements. */
+static gallop_model *s1_damped(int n, const char *root, int damping_block)
+{
+  char path[512], text[4096];
+  snprintf(path, sizeof path, "/tmp/gallop_bench_s1_%d.cfg", n);
+  snprintf(text, sizeof text,
+           "title = \"bench: S1 with damping on %d elements\";\n"
+           "gravity = [0.0, 0.0, -9.81];\n"
+           "section = { EA = 29.7e6; EI = 740.0; GJ = 180.0; mass = 1.80; };\n"
+           "cable = { span = 267.0; horizontal_tension = 25536.0; elements = %d; "
+           "reference = \"prestressed\"; ends = \"clamped\"; };\n"
+           "aero = { density = 1.225; diameter = 0.0281; table = \"%s/models/aero/u_ice_representative.csv\"; "
+           "moment = false; elements = %d; };\n"
+           "ice = { eccentricity = 0.0; angle = 0.0; };\n"
+           "wind = { speed = 0.0; direction = [0.0, 1.0, 0.0]; };\n"
+           "%s"
+           "static = { steps = 1; };\n",
+           n, n, root, n / 2,
+           damping_block ? "damping = { ratio = 0.005; modes = [\"out-of-plane-1\", \"in-plane-antisymmetric-1\"]; };\n"
+                         : "");
+  FILE *f = fopen(path, "w");
+  if (!f) return NULL;
+  fputs(text, f);
+  fclose(f);
+  char err[1024];
+  gallop_model *m = model_read(path, err, sizeof err);
+  if (!m) fprintf(stderr, "bench: %s\n", err);
+  remove(path);
+  return m;
+}
+
+/*
+ * S1 on n elements at its still-air equilibrium with its Rayleigh damping.
+ * The fit (damping.h) needs the still-air modes from the DENSE pencil, which
+ * takes minutes beyond n = 128 elements; there the coefficients a, b fitted
+ * on 64 elements are installed as damping.c does (K0 the still-air tangent
+ * of this mesh): the two fitted frequencies change by well under 1 % from
+ * 64 elements on, the bench compares solvers, not meshes.
+ */
+#define BENCH_FIT_MAX_N 128
+static double fit64_a = NAN, fit64_b = NAN;
+
+static stability_ctx *s1_context(int n, const char *root, gallop_model **mp)
+{
+  char err[1024];
+  *mp = NULL;
+  if (n > BENCH_FIT_MAX_N && isnan(fit64_a)) {
+    gallop_model *m64 = s1_damped(64, root, 1);
+    stability_ctx *c64 = m64 ? stability_create(m64, err, sizeof err) : NULL;
+    if (!c64) { fprintf(stderr, "bench: S1 on 64 elements: %s\n", err); model_free(m64); return NULL; }
+    fit64_a = c64->fit.a;
+    fit64_b = c64->fit.b;
+    stability_free(c64);
+    model_free(m64);
+  }
+  gallop_model *m = s1_damped(n, root, n <= BENCH_FIT_MAX_N);
+  if (!m) return NULL;
+  stability_ctx *c = stability_create(m, err, sizeof err);
+  if (!c) { fprintf(stderr, "bench: S1 on %d elements: %s\n", n, err); model_free(m); return NULL; }
+  if (n > BENCH_FIT_MAX_N) {
+    gallop_system *s = c->s;
+    double *r = malloc((size_t)s->nq * sizeof *r), *K0 = malloc((size_t)s->nnz * sizeof *K0);
+    const gallop_params p = { 0.0, 1.0 };
+    if (!r || !K0 || system_forces(s, c->q, NULL, p, r, K0, NULL, NULL)) {
+      fprintf(stderr, "bench: K0 on %d elements failed\n", n);
+      free(r); free(K0);
+      stability_free(c);
+      model_free(m);
+      return NULL;
+    }
+    free(r);
+    free(s->K0);
+    s->K0 = K0;
+    s->ray_a = c->fit.a = fit64_a;
+    s->ray_b = c->fit.b = fit64_b;
+    c->fit.active = 1;
+  }
+  *mp = m;
+  return c;
+}
+
 /* Seconds per call of fn(arg), repeated until at least `budget` seconds
  * have passed (so that the clock's resolution does not matter). */
 static double time_per_call(double budget, void (*fn)(void *), void *arg)
@@ -99,6 +207,13 @@ static void run_assembly(void *arg)
   bench_case *c = arg;
   gallop_params p = { 10.0, 1.0 };
   system_forces(c->s, c->q, NULL, p, c->r, c->K, c->C, NULL);
+}
+
+static void run_residual(void *arg)
+{
+  bench_case *c = arg;
+  gallop_params p = { 10.0, 1.0 };
+  system_forces(c->s, c->q, NULL, p, c->r, NULL, NULL, NULL);
 }
 
 static void run_klu(void *arg)
@@ -135,6 +250,9 @@ static void bench_scaling(const char *root, double *assembly_s, double *klu_s, c
     assembly_s[k] = ta;
     record("assembly", n, "seconds_per_call", ta, "s");
     record("assembly", n, "nonzeros", (double)s->nnz, "-");
+    const double tr = time_per_call(0.2, run_residual, &c);
+    record("residual_only", n, "seconds_per_call", tr, "s");
+    if (k < 5) residual_s[k] = tr;
 
     /* KLU: the symbolic analysis once, then refactor + solve per iteration */
     SUNContext ctx;
@@ -187,26 +305,336 @@ static double bench_continuation(const char *root)
   return t;
 }
 
+/* ---- growth-rate sweep ---------------------------------------------------- */
+
+static double bench_sweep(const char *root, int *npts_out, double *sigma_max, double *W_at)
+{
+  char path[512], err[1024];
+  snprintf(path, sizeof path, "%s/models/benchmark/S1.cfg", root);
+  gallop_model *m = model_read(path, err, sizeof err);
+  if (!m) { fprintf(stderr, "bench: %s\n", err); return NAN; }
+  /* best of 3 (the first run also reads the page cache) */
+  double best = INFINITY;
+  for (int rep = 0; rep < 3; rep++) {
+    const double t0 = now();
+    stability_ctx *c = stability_create(m, err, sizeof err);
+    if (!c) { fprintf(stderr, "bench: %s\n", err); model_free(m); return NAN; }
+    stability_point *pts = NULL;
+    int npts = 0;
+    if (stability_sweep(c, 0.0, 25.0, 0.5, &pts, &npts)) fprintf(stderr, "bench: sweep: %s\n", c->err);
+    const double t = now() - t0;
+    if (t < best) best = t;
+    *npts_out = npts;
+    *sigma_max = -INFINITY;
+    for (int k = 0; k < npts; k++)
+      if (pts[k].sigma > *sigma_max) { *sigma_max = pts[k].sigma; *W_at = pts[k].W; }
+    free(pts);
+    stability_free(c);
+  }
+  model_free(m);
+  record("growth_rate_sweep_S1", 16, "seconds_0_to_25_step_0.5", best, "s");
+  record("growth_rate_sweep_S1", 16, "points", *npts_out, "-");
+  return best;
+}
+
+/* ---- time integration ------------------------------------------------------ */
+
+typedef struct {
+  gallop_model *m;
+  stability_ctx *c;
+  double *dq, *qd;          /* the start: least stable mode at W, 0.01 m */
+  double W;
+  int n_elements;
+} dyn_case;
+
+static int dyn_case_init(dyn_case *dc, const char *root, int n, double W)
+{
+  char err[1024];
+  memset(dc, 0, sizeof *dc);
+  dc->W = W;
+  dc->n_elements = n;
+  dc->c = s1_context(n, root, &dc->m);
+  if (!dc->c) return -1;
+  if (stability_move_to(dc->c, W)) { fprintf(stderr, "bench: N = %d: %s\n", n, dc->c->err); return -1; }
+  gallop_system *s = dc->c->s;
+  dc->dq = calloc((size_t)s->nq, sizeof *dc->dq);
+  dc->qd = calloc((size_t)s->nq, sizeof *dc->qd);
+  if (!dc->dq || !dc->qd) return -1;
+  /* the start of `gallop run`: x = AMP Re(phi), x' = AMP Re(s phi) of the
+   * least stable mode from the dense pencil while it is cheap (nq < 1200,
+   * i.e. up to about 200 elements); beyond, the geometric shape
+   * in-plane-antisymmetric-1 at rest (modes_arpack gives no shapes) */
+  const double amp = 0.01;
+  modes_result mr;
+  if (s->nq < 1200 && modes_compute(dc->c->d, dc->c->q, W, 0, &mr, err, sizeof err) == 0) {
+    const int k = modes_least_stable(&mr);
+    if (k >= 0) {
+      const gallop_mode *md = &mr.modes[k];
+      const double *re = mr.shape_re + (size_t)k * s->nq, *im = mr.shape_im + (size_t)k * s->nq;
+      for (int i = 0; i < s->nq; i++) {
+        dc->dq[i] = amp * re[i];
+        dc->qd[i] = amp * (md->sigma * re[i] - md->omega * im[i]);
+      }
+    }
+    modes_result_free(&mr);
+  } else if (dyn_mode_shape(s, dc->c->q, "in-plane-antisymmetric-1", amp, dc->dq, err, sizeof err)) {
+    fprintf(stderr, "bench: %s\n", err);
+    return -1;
+  }
+  return 0;
+}
+
+static void dyn_case_free(dyn_case *dc)
+{
+  free(dc->dq);
+  free(dc->qd);
+  stability_free(dc->c);
+  model_free(dc->m);
+}
+
+/* One run; the statistics in *res.  0 on success. */
+static int dyn_case_run(dyn_case *dc, const dyn_integrator_type *T, double J, double duration, int dense_fd,
+                        dyn_result *res)
+{
+  char err[1024];
+  dyn_problem p;
+  memset(&p, 0, sizeof p);
+  memset(res, 0, sizeof *res);
+  if (dyn_problem_init(&p, dc->c->s, dc->W, J, dc->c->q, dc->dq, dc->qd, err, sizeof err)) {
+    fprintf(stderr, "bench: %s\n", err);
+    return -1;
+  }
+  dyn_options o;
+  dyn_options_default(&o);
+  o.rtol = 1e-6;
+  o.duration = duration;
+  o.output_step = 0.05;
+  o.ida_jacobian = dense_fd ? DYN_IDA_DENSE_FD : DYN_IDA_KLU_ANALYTIC;
+  const int rc = dyn_run(T, &p, &o, NULL, NULL, res);
+  if (rc) fprintf(stderr, "bench: %s N = %d: %s\n", T->name, dc->n_elements, res->message);
+  dyn_problem_free(&p);
+  return rc;
+}
+
+static void record_dyn(const char *bench, int n, double duration, const dyn_result *r)
+{
+  record(bench, n, "simulated_seconds", r->failed ? r->t : duration, "s");
+  record(bench, n, "steps", (double)r->stats.steps, "-");
+  record(bench, n, "jacobian_evaluations", (double)r->stats.jac_evals, "-");
+  record(bench, n, "residual_evaluations", (double)r->stats.rhs_evals, "-");
+  record(bench, n, "wall_seconds", r->stats.wall_time, "s");
+  record(bench, n, "times_faster_than_real_time", (r->failed ? r->t : duration) / r->stats.wall_time, "-");
+}
+
+#define DYN_DURATION 600.0
+#define DYN_ARKODE_DURATION 600.0  /* the same 600 s: ARKODE's SDIRK takes most of the
+                                      bench's time here, but fits its budget */
+#define DYN_J 2e-3
+
+typedef struct {
+  const char *label;
+  double duration, J;
+  dyn_result r;
+} dyn_row;
+
+static void bench_dynamics(const char *root, dyn_row rows[4])
+{
+  dyn_case dc;
+  if (dyn_case_init(&dc, root, 16, 10.0)) { dyn_case_free(&dc); return; }
+  const dyn_integrator_type *T[4] = { &dyn_ida, &dyn_ida, &dyn_cvode, &dyn_arkode };
+  const char *bench[4] = { "dyn_ida_dae_massless", "dyn_ida_rotary_J2e-3", "dyn_cvode_rotary_J2e-3",
+                           "dyn_arkode_rotary_J2e-3" };
+  for (int k = 0; k < 4; k++) {
+    rows[k].label = bench[k];
+    rows[k].J = k == 0 ? 0.0 : DYN_J;
+    rows[k].duration = k == 3 ? DYN_ARKODE_DURATION : DYN_DURATION;
+    dyn_case_run(&dc, T[k], rows[k].J, rows[k].duration, 0, &rows[k].r);
+    record_dyn(bench[k], 16, rows[k].duration, &rows[k].r);
+    fprintf(stderr, "bench: %-26s %6.0f s simulated: %ld steps, %ld Jacobians, %.2f s wall\n", bench[k],
+            rows[k].duration, rows[k].r.stats.steps, rows[k].r.stats.jac_evals, rows[k].r.stats.wall_time);
+  }
+  dyn_case_free(&dc);
+}
+
+/* dense FD against analytic KLU: the same duration for both at each N */
+static double dense_duration(int n)
+{
+  return n <= 16 ? 600.0 : n <= 64 ? 60.0 : 2.0;
+}
+
+typedef struct {
+  int n;
+  double duration;
+  dyn_result klu, dense;
+} jac_row;
+
+static void bench_jacobian(const char *root, jac_row rows[3])
+{
+  const int ns[3] = { 16, 64, 256 };
+  for (int k = 0; k < 3; k++) {
+    dyn_case dc;
+    rows[k].n = ns[k];
+    rows[k].duration = dense_duration(ns[k]);
+    if (dyn_case_init(&dc, root, ns[k], 10.0)) { dyn_case_free(&dc); continue; }
+    dyn_case_run(&dc, &dyn_ida, 0.0, rows[k].duration, 0, &rows[k].klu);
+    dyn_case_run(&dc, &dyn_ida, 0.0, rows[k].duration, 1, &rows[k].dense);
+    record_dyn("jacobian_analytic_klu", ns[k], rows[k].duration, &rows[k].klu);
+    record_dyn("jacobian_dense_fd", ns[k], rows[k].duration, &rows[k].dense);
+    record("jacobian_dense_fd_over_klu", ns[k], "wall_time_ratio",
+           rows[k].dense.stats.wall_time / rows[k].klu.stats.wall_time, "-");
+    fprintf(stderr, "bench: N = %4d, %g s: KLU analytic %.3f s, dense FD %.3f s, ratio %.1f\n", ns[k],
+            rows[k].duration, rows[k].klu.stats.wall_time, rows[k].dense.stats.wall_time,
+            rows[k].dense.stats.wall_time / rows[k].klu.stats.wall_time);
+    dyn_case_free(&dc);
+  }
+}
+
+/* ---- eigenvalues: dense pencil against shift-invert Arnoldi ---------------- */
+
+#define EIGEN_NEV 30
+#define EIGEN_DENSE_MAX_N 256
+
+typedef struct {
+  int n, n_dae;
+  double t_dense, t_arpack;         /* NAN: not run */
+  double sigma_dense, f_dense, sigma_arpack, f_arpack;
+} eig_row;
+
+static void bench_eigen(const char *root, eig_row rows[4])
+{
+  const int ns[4] = { 64, 128, 256, 1024 };
+  for (int k = 0; k < 4; k++) {
+    eig_row *e = &rows[k];
+    e->n = ns[k];
+    e->t_dense = e->t_arpack = e->sigma_dense = e->f_dense = e->sigma_arpack = e->f_arpack = NAN;
+    char err[1024];
+    gallop_model *m = NULL;
+    stability_ctx *c = s1_context(ns[k], root, &m);
+    if (!c || stability_move_to(c, 10.0)) {
+      fprintf(stderr, "bench: eigen N = %d: %s\n", ns[k], c ? c->err : "set-up failed");
+      stability_free(c);
+      model_free(m);
+      continue;
+    }
+    e->n_dae = c->d->n;
+    double t0 = now();
+    arpack_result ar;
+    if (modes_arpack_compute(c->d, c->q, 10.0, EIGEN_NEV, 0, 0.0, 0.0, &ar, err, sizeof err) == 0) {
+      e->t_arpack = now() - t0;
+      const int ka = arpack_least_stable(&ar);
+      if (ka >= 0) { e->sigma_arpack = ar.eig[ka].sigma; e->f_arpack = ar.eig[ka].freq_hz; }
+      arpack_result_free(&ar);
+    } else
+      fprintf(stderr, "bench: %s\n", err);
+    record("eigen_arpack_shift_invert", ns[k], "seconds", e->t_arpack, "s");
+    record("eigen_arpack_shift_invert", ns[k], "least_stable_growth_rate", e->sigma_arpack, "1/s");
+    record("eigen_arpack_shift_invert", ns[k], "least_stable_frequency", e->f_arpack, "Hz");
+    if (ns[k] <= EIGEN_DENSE_MAX_N) {
+      modes_result mr;
+      t0 = now();
+      if (modes_compute(c->d, c->q, 10.0, 0, &mr, err, sizeof err) == 0) {
+        e->t_dense = now() - t0;
+        const int kd = modes_least_stable(&mr);
+        if (kd >= 0) { e->sigma_dense = mr.modes[kd].sigma; e->f_dense = mr.modes[kd].freq_hz; }
+        modes_result_free(&mr);
+      } else
+        fprintf(stderr, "bench: %s\n", err);
+      record("eigen_dense_dggev", ns[k], "seconds", e->t_dense, "s");
+      record("eigen_dense_dggev", ns[k], "least_stable_growth_rate", e->sigma_dense, "1/s");
+      record("eigen_dense_dggev", ns[k], "least_stable_frequency", e->f_dense, "Hz");
+    }
+    record("eigen_arpack_shift_invert", ns[k], "dae_unknowns", e->n_dae, "-");
+    fprintf(stderr, "bench: eigen N = %4d (n = %5d): dense %.3g s, Arnoldi %.3g s\n", ns[k], e->n_dae,
+            e->t_dense, e->t_arpack);
+    stability_free(c);
+    model_free(m);
+  }
+}
+
+static int want(const char *sel, const char *name)
+{
+  if (!sel) return 1;
+  const size_t l = strlen(name);
+  for (const char *p = strstr(sel, name); p; p = strstr(p + 1, name))
+    if ((p == sel || p[-1] == ',') && (p[l] == '\0' || p[l] == ',')) return 1;
+  return 0;
+}
+
 int main(int argc, char **argv)
 {
   const char *root = argc > 1 ? argv[1] : ".";
-  csv = fopen("bench/results.csv", "w");
-  if (!csv) { perror("bench/results.csv"); return 1; }
+  const char *sel = argc > 2 ? argv[2] : NULL;
+  const char *csv_path = sel ? "/tmp/gallop_bench_partial.csv" : "bench/results.csv";
+  csv = fopen(csv_path, "w");
+  if (!csv) { perror(csv_path); return 1; }
   fprintf(csv, "benchmark,n_elements,metric,value,unit\n");
+  const double t_start = now();
   const int ns[5] = { 16, 64, 256, 1024, 4096 };
-  double ta[5], tk[5];
-  bench_scaling(root, ta, tk, ns, 5);
-  const double ea = log(ta[4] / ta[2]) / log(16.0), ek = log(tk[4] / tk[2]) / log(16.0);
-  record("assembly", 0, "exponent_256_4096", ea, "-");
-  record("klu_refactor_solve", 0, "exponent_256_4096", ek, "-");
-  const double tc = bench_continuation(root);
+  double ta[5], tk[5], ea = NAN, ek = NAN, tc = NAN, tsw = NAN, smax = NAN, Wmax = NAN;
+  int npts = 0;
+  if (want(sel, "scaling")) {
+    bench_scaling(root, ta, tk, ns, 5);
+    ea = log(ta[4] / ta[2]) / log(16.0);
+    ek = log(tk[4] / tk[2]) / log(16.0);
+    record("assembly", 0, "exponent_256_4096", ea, "-");
+    record("klu_refactor_solve", 0, "exponent_256_4096", ek, "-");
+  }
+  if (want(sel, "continuation")) tc = bench_continuation(root);
+  if (want(sel, "sweep")) tsw = bench_sweep(root, &npts, &smax, &Wmax);
+  dyn_row dr[4];
+  memset(dr, 0, sizeof dr);
+  if (want(sel, "dynamics")) bench_dynamics(root, dr);
+  jac_row jr[3];
+  memset(jr, 0, sizeof jr);
+  if (want(sel, "jacobian")) bench_jacobian(root, jr);
+  eig_row er[4];
+  memset(er, 0, sizeof er);
+  if (want(sel, "eigen")) bench_eigen(root, er);
+  record("bench_total", 0, "wall_seconds", now() - t_start, "s");
   fclose(csv);
 
-  printf("| quantity | N = 16 | 64 | 256 | 1024 | 4096 | exponent 256-4096 |\n|---|---|---|---|---|---|---|\n");
-  printf("| assembly (residual + K + C), s | ");
-  for (int k = 0; k < 5; k++) printf("%.3g | ", ta[k]);
-  printf("%.3f |\n| KLU refactor + solve, s | ", ea);
-  for (int k = 0; k < 5; k++) printf("%.3g | ", tk[k]);
-  printf("%.3f |\n\nS1 static continuation, 0-25 m/s in 0.5 m/s steps (51 points): %.3g s\n", ek, tc);
+  if (want(sel, "scaling")) {
+    printf("| quantity | N = 16 | 64 | 256 | 1024 | 4096 | exponent 256-4096 |\n|---|---|---|---|---|---|---|\n");
+    printf("| assembly (residual + K + C), s | ");
+    for (int k = 0; k < 5; k++) printf("%.3g | ", ta[k]);
+    printf("%.3f |\n| residual only (no Jacobians), s | ", ea);
+    for (int k = 0; k < 5; k++) printf("%.3g | ", residual_s[k]);
+    printf("%.3f |\n| KLU refactor + solve, s | ", log(residual_s[4] / residual_s[2]) / log(16.0));
+    for (int k = 0; k < 5; k++) printf("%.3g | ", tk[k]);
+    printf("%.3f |\n\n", ek);
+  }
+  if (want(sel, "continuation"))
+    printf("S1 static continuation, 0-25 m/s in 0.5 m/s steps (51 points): %.3g s\n\n", tc);
+  if (want(sel, "sweep"))
+    printf("S1 growth-rate sweep, 0-25 m/s in 0.5 m/s steps (%d points, with the still-air solve and "
+           "Rayleigh fit): %.3g s (largest growth rate %.4g 1/s at %g m/s)\n\n", npts, tsw, smax, Wmax);
+  if (want(sel, "dynamics")) {
+    printf("| S1, 10 m/s, rtol 1e-6 | simulated, s | steps | Jacobians | wall, s | x real time |\n"
+           "|---|---|---|---|---|---|\n");
+    for (int k = 0; k < 4; k++)
+      printf("| %s | %g | %ld | %ld | %.3g | %.0f |\n", dr[k].label, dr[k].duration, dr[k].r.stats.steps,
+             dr[k].r.stats.jac_evals, dr[k].r.stats.wall_time,
+             (dr[k].r.failed ? dr[k].r.t : dr[k].duration) / dr[k].r.stats.wall_time);
+    printf("\n");
+  }
+  if (want(sel, "jacobian")) {
+    printf("| IDA, S1 DAE, 10 m/s | N | simulated, s | steps KLU / dense | Jacobians KLU / dense | wall KLU, s | "
+           "wall dense FD, s | ratio |\n|---|---|---|---|---|---|---|---|\n");
+    for (int k = 0; k < 3; k++)
+      printf("| analytic KLU vs dense FD | %d | %g | %ld / %ld | %ld / %ld | %.3g | %.3g | %.1f |\n", jr[k].n,
+             jr[k].duration, jr[k].klu.stats.steps, jr[k].dense.stats.steps, jr[k].klu.stats.jac_evals,
+             jr[k].dense.stats.jac_evals, jr[k].klu.stats.wall_time, jr[k].dense.stats.wall_time,
+             jr[k].dense.stats.wall_time / jr[k].klu.stats.wall_time);
+    printf("\n");
+  }
+  if (want(sel, "eigen")) {
+    printf("| eigenvalues at 10 m/s | N | DAE unknowns | dense dggev, s | Arnoldi (nev %d), s | least stable "
+           "dense: sigma 1/s, f Hz | Arnoldi: sigma 1/s, f Hz |\n|---|---|---|---|---|---|---|\n", EIGEN_NEV);
+    for (int k = 0; k < 4; k++)
+      printf("| dense vs shift-invert | %d | %d | %.3g | %.3g | %.6g, %.6f | %.6g, %.6f |\n", er[k].n, er[k].n_dae,
+             er[k].t_dense, er[k].t_arpack, er[k].sigma_dense, er[k].f_dense, er[k].sigma_arpack, er[k].f_arpack);
+    printf("\n");
+  }
+  printf("bench total: %.0f s\n", now() - t_start);
   return 0;
 }

@@ -12,6 +12,8 @@
  * matrix at every Jacobian call, then the values).  Consistent initial
  * conditions: IDACalcIC(IDA_YA_YDP_INIT) only when the start is displaced
  * from the static equilibrium (the equilibrium itself is consistent).
+ * With dyn_options.ida_jacobian = DYN_IDA_DENSE_FD (benchmark only): SUNLinSol_Dense and IDA's
+ * internal difference-quotient Jacobian instead of KLU and ida_jac.
  */
 #include "dynamics.h"
 
@@ -21,7 +23,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
 #include <sunlinsol/sunlinsol_klu.h>
+#include <sunmatrix/sunmatrix_dense.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
 typedef struct {
@@ -130,12 +134,20 @@ static int ida_create(void **state, dyn_problem *p, const dyn_options *o, char *
   CHECK(IDASetMaxNumSteps(st->mem, o->max_steps), "IDASetMaxNumSteps");
   if (o->max_step > 0.0) CHECK(IDASetMaxStep(st->mem, o->max_step), "IDASetMaxStep");
   if (o->max_order > 0) CHECK(IDASetMaxOrd(st->mem, o->max_order), "IDASetMaxOrd");
-  st->A = SUNSparseMatrix(p->n, p->n, st->nnz, CSC_MAT, st->ctx);
-  if (!st->A) { snprintf(err, errlen, "IDA: SUNSparseMatrix failed"); return -1; }
-  st->LS = SUNLinSol_KLU(st->y, st->A, st->ctx);
-  if (!st->LS) { snprintf(err, errlen, "IDA: SUNLinSol_KLU failed"); return -1; }
-  CHECK(IDASetLinearSolver(st->mem, st->LS, st->A), "IDASetLinearSolver");
-  CHECK(IDASetJacFn(st->mem, ida_jac), "IDASetJacFn");
+  if (o->ida_jacobian == DYN_IDA_DENSE_FD) {
+    st->A = SUNDenseMatrix(p->n, p->n, st->ctx);
+    if (!st->A) { snprintf(err, errlen, "IDA: SUNDenseMatrix failed"); return -1; }
+    st->LS = SUNLinSol_Dense(st->y, st->A, st->ctx);
+    if (!st->LS) { snprintf(err, errlen, "IDA: SUNLinSol_Dense failed"); return -1; }
+    CHECK(IDASetLinearSolver(st->mem, st->LS, st->A), "IDASetLinearSolver");
+  } else {
+    st->A = SUNSparseMatrix(p->n, p->n, st->nnz, CSC_MAT, st->ctx);
+    if (!st->A) { snprintf(err, errlen, "IDA: SUNSparseMatrix failed"); return -1; }
+    st->LS = SUNLinSol_KLU(st->y, st->A, st->ctx);
+    if (!st->LS) { snprintf(err, errlen, "IDA: SUNLinSol_KLU failed"); return -1; }
+    CHECK(IDASetLinearSolver(st->mem, st->LS, st->A), "IDASetLinearSolver");
+    CHECK(IDASetJacFn(st->mem, ida_jac), "IDASetJacFn");
+  }
   if (p->form == DYN_FORM_DAE && p->needs_ic) {
     const double t1 = o->output_step > 0.0 ? o->output_step : 1e-2;
     CHECK(IDACalcIC(st->mem, IDA_YA_YDP_INIT, t1), "IDACalcIC");

@@ -33,6 +33,7 @@ void dyn_options_default(dyn_options *o)
   o->max_step = 0.0;
   o->max_steps = 100000;
   o->max_order = 0;
+  o->ida_jacobian = DYN_IDA_KLU_ANALYTIC;
 }
 
 const dyn_integrator_type *const dyn_integrators[] = { &dyn_ida, &dyn_cvode, &dyn_arkode, NULL };

@@ -80,6 +80,8 @@ int dyn_mode_shape(const gallop_system *s, const double *q, const char *name, do
 
 /* ---- options and statistics shared by all back-ends ---------------------- */
 
+typedef enum { DYN_IDA_KLU_ANALYTIC = 0, DYN_IDA_DENSE_FD } dyn_ida_jacobian;
+
 typedef struct {
   double rtol;              /* relative tolerance                              */
   double atol;              /* absolute tolerance, every component             */
@@ -89,7 +91,13 @@ typedef struct {
   long max_steps;           /* internal steps allowed per output interval      */
   int max_order;            /* BDF order limit for ida and cvode (0: 5); arkode
                                ignores it (its method has a fixed order 4)      */
+  dyn_ida_jacobian ida_jacobian;  /* ida only: DYN_IDA_KLU_ANALYTIC (default),
+                               or DYN_IDA_DENSE_FD = SUNLinSol_Dense with IDA's
+                               internal difference-quotient Jacobian (no
+                               IDASetJacFn), the baseline that bench/bench.c
+                               measures the analytic sparse Jacobian against */
 } dyn_options;
+
 
 void dyn_options_default(dyn_options *o);
 
