@@ -363,3 +363,13 @@ double modes_max_real(const modes_result *r)
     if ((!r->modes[k].oscillatory || r->modes[k].spurious) && r->modes[k].sigma > s) s = r->modes[k].sigma;
   return s;
 }
+
+void modes_initial_motion(const modes_result *r, int k, double amp, double *dq, double *qd)
+{
+  const gallop_mode *md = &r->modes[k];
+  const double *re = r->shape_re + (size_t)k * r->nq, *im = r->shape_im + (size_t)k * r->nq;
+  for (int i = 0; i < r->nq; i++) {
+    dq[i] = amp * re[i];
+    qd[i] = amp * (md->sigma * re[i] - md->omega * im[i]);
+  }
+}

@@ -82,6 +82,10 @@ void modes_result_free(modes_result *r);
 /* The mode named NAME ("in-plane-antisymmetric-1"), or NULL. */
 const gallop_mode *modes_find(const modes_result *r, const char *name);
 
+/* The real motion of mode k at t = 0, scaled by amp: dq = amp Re(phi) and
+ * qd = amp Re(s phi) (nq entries each), i.e. a start on that mode alone. */
+void modes_initial_motion(const modes_result *r, int k, double amp, double *dq, double *qd);
+
 /* Index of the (physical) oscillatory mode with the largest growth rate,
  * -1 if none. */
 int modes_least_stable(const modes_result *r);

@@ -291,12 +291,7 @@ static int seed(sweep_ctx *c, double W, char *err, size_t errlen)
   if (modes_compute(c->sc->d, c->sc->q, W, 0, &mr, err, errlen) == 0) {
     const int k = modes_least_stable(&mr);
     if (k >= 0) {
-      const gallop_mode *md = &mr.modes[k];
-      const double *re = mr.shape_re + (size_t)k * s->nq, *im = mr.shape_im + (size_t)k * s->nq;
-      for (int i = 0; i < s->nq; i++) {
-        c->dq[i] = amp * re[i];
-        c->qd[i] = amp * (md->sigma * re[i] - md->omega * im[i]);
-      }
+      modes_initial_motion(&mr, k, amp, c->dq, c->qd);
       modes_result_free(&mr);
       return 0;
     }

@@ -209,12 +209,7 @@ int cmd_compare(int argc, char **argv)
       goto done;
     }
     snprintf(mode_name, sizeof mode_name, "%s", md->name);
-    const size_t k = (size_t)(md - mr.modes);
-    for (int i = 0; i < s->nq; i++) {
-      const double re = mr.shape_re[k * s->nq + i], im = mr.shape_im[k * s->nq + i];
-      dq[i] = amp * re;
-      qd[i] = amp * (md->sigma * re - md->omega * im);
-    }
+    modes_initial_motion(&mr, (int)(md - mr.modes), amp, dq, qd);
     modes_result_free(&mr);
   }
   dyn_stations_init(&ref.st, s, c->q);

@@ -139,12 +139,7 @@ int cmd_run(int argc, char **argv)
         snprintf(mode_name, sizeof mode_name, "%s", md->name);
         pert_freq = md->freq_hz;
         pert_sigma = md->sigma;
-        /* the real motion of the mode at t = 0: x = Re(phi), x' = Re(s phi) */
-        const double *re = mr.shape_re + (size_t)k * s->nq, *im = mr.shape_im + (size_t)k * s->nq;
-        for (int i = 0; i < s->nq; i++) {
-          dq[i] = amp * re[i];
-          qd[i] = amp * (md->sigma * re[i] - md->omega * im[i]);
-        }
+        modes_initial_motion(&mr, k, amp, dq, qd);
       } else if (mode_name[0]) {
         fprintf(stderr, "gallop run: no mode named '%s' at W = %g m/s (gallop modes lists them)\n",
                 mode_name, W);
