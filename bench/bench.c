@@ -35,7 +35,7 @@
  * goes to /tmp/gallop_bench_partial.csv); the default runs all, writes
  * bench/results.csv and is what docs/performance.md reports.
  */
-#define _POSIX_C_SOURCE 200809L
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -69,41 +69,15 @@ static void record(const char *bench, int n, const char *metric, double value, c
   fflush(csv);
 }
 
-/* The benchmark scenario S1 meshed with n elements, written to a file. */
-static gallop_model *s1_with(int n, const char *root)
-{
-  char path[512], text[4096];
-  snprintf(path, sizeof path, "/tmp/gallop_bench_%d.cfg", n);
-  snprintf(text, sizeof text,
-           "title = \"bench: S1 on %d elements\";\n"
-           "gravity = [0.0, 0.0, -9.81];\n"
-           "section = { EA = 29.7e6; EI = 740.0; GJ = 180.0; mass = 1.80; };\n"
-           "cable = { span = 267.0; horizontal_tension = 25536.0; elements = %d; "
-           "reference = \"prestressed\"; ends = \"clamped\"; };\n"
-           "aero = { density = 1.225; diameter = 0.0281; table = \"%s/models/aero/u_ice_representative.csv\"; "
-           "moment = false; };\n"
-           "ice = { eccentricity = 0.0; angle = 0.0; };\n"
-           "wind = { speed = 10.0; direction = [0.0, 1.0, 0.0]; };\n",
-           n, n, root);
-  FILE *f = fopen(path, "w");
-  if (!f) return NULL;
-  fputs(text, f);
-  fclose(f);
-  char err[1024];
-  gallop_model *m = model_read(path, err, sizeof err);
-  if (!m) fprintf(stderr, "bench: %s\n", err);
-  remove(path);
-  return m;
-}
-
-/* S1 exactly as models/benchmark/S1.cfg (aero elements N/2, its Rayleigh
- * damping) meshed with n elements. */
-static gallop_model *s1_damped(int n, const char *root, int damping_block)
+/* S1 as models/benchmark/S1.cfg (aero elements N/2, and with
+ * damping_block its Rayleigh damping block) meshed with n elements, written
+ * to a file and read back.  The wind speed is always passed explicitly. */
+static gallop_model *s1_model(int n, const char *root, int damping_block)
 {
   char path[512], text[4096];
   snprintf(path, sizeof path, "/tmp/gallop_bench_s1_%d.cfg", n);
   snprintf(text, sizeof text,
-           "title = \"bench: S1 with damping on %d elements\";\n"
+           "title = \"bench: S1 on %d elements\";\n"
            "gravity = [0.0, 0.0, -9.81];\n"
            "section = { EA = 29.7e6; EI = 740.0; GJ = 180.0; mass = 1.80; };\n"
            "cable = { span = 267.0; horizontal_tension = 25536.0; elements = %d; "
@@ -144,7 +118,7 @@ static stability_ctx *s1_context(int n, const char *root, gallop_model **mp)
   char err[1024];
   *mp = NULL;
   if (n > BENCH_FIT_MAX_N && isnan(fit64_a)) {
-    gallop_model *m64 = s1_damped(64, root, 1);
+    gallop_model *m64 = s1_model(64, root, 1);
     stability_ctx *c64 = m64 ? stability_create(m64, err, sizeof err) : NULL;
     if (!c64) { fprintf(stderr, "bench: S1 on 64 elements: %s\n", err); model_free(m64); return NULL; }
     fit64_a = c64->fit.a;
@@ -152,7 +126,7 @@ static stability_ctx *s1_context(int n, const char *root, gallop_model **mp)
     stability_free(c64);
     model_free(m64);
   }
-  gallop_model *m = s1_damped(n, root, n <= BENCH_FIT_MAX_N);
+  gallop_model *m = s1_model(n, root, n <= BENCH_FIT_MAX_N);
   if (!m) return NULL;
   stability_ctx *c = stability_create(m, err, sizeof err);
   if (!c) { fprintf(stderr, "bench: S1 on %d elements: %s\n", n, err); model_free(m); return NULL; }
@@ -236,7 +210,7 @@ static void bench_scaling(const char *root, double *assembly_s, double *klu_s, c
 {
   for (int k = 0; k < count; k++) {
     const int n = ns[k];
-    gallop_model *m = s1_with(n, root);
+    gallop_model *m = s1_model(n, root, 0);
     char err[256];
     gallop_system *s = system_create(m, err, sizeof err);
     double *q = calloc((size_t)s->nq, sizeof *q), *r = malloc((size_t)s->nq * sizeof *r);
@@ -287,7 +261,7 @@ static void bench_scaling(const char *root, double *assembly_s, double *klu_s, c
 
 static double bench_continuation(const char *root)
 {
-  gallop_model *m = s1_with(16, root);
+  gallop_model *m = s1_model(16, root, 0);
   char err[256];
   gallop_system *s = system_create(m, err, sizeof err);
   double *q = calloc((size_t)s->nq, sizeof *q);
@@ -562,7 +536,11 @@ static int want(const char *sel, const char *name)
 
 int main(int argc, char **argv)
 {
-  const char *root = argc > 1 ? argv[1] : ".";
+  /* the generated models live in /tmp and name the table by an absolute
+   * path, so the repository root must be absolute */
+  char rootbuf[4096];
+  const char *root = realpath(argc > 1 ? argv[1] : ".", rootbuf);
+  if (!root) { perror("bench: repository root"); return 1; }
   const char *sel = argc > 2 ? argv[2] : NULL;
   const char *csv_path = sel ? "/tmp/gallop_bench_partial.csv" : "bench/results.csv";
   csv = fopen(csv_path, "w");

@@ -403,12 +403,13 @@ static void add_mode_start(gallop_dae *d, const double *q, double W, int undampe
   cr_assert_eq(modes_compute(d, q, W, undamped, &mr, err, sizeof err), 0, "%s", err);
   const gallop_mode *md = modes_find(&mr, name);
   cr_assert_not_null(md, "no mode %s at W = %g", name, W);
-  const size_t k = (size_t)(md - mr.modes);
+  double *x = malloc(2 * (size_t)nq * sizeof *x);
+  modes_initial_motion(&mr, (int)(md - mr.modes), amp, x, x + nq);
   for (int i = 0; i < nq; i++) {
-    const double re = mr.shape_re[k * nq + i], im = mr.shape_im[k * nq + i];
-    dq[i] += amp * re;
-    qd[i] += amp * (md->sigma * re - md->omega * im);
+    dq[i] += x[i];
+    qd[i] += x[nq + i];
   }
+  free(x);
   if (mode) *mode = *md;
   modes_result_free(&mr);
 }
