@@ -20,7 +20,11 @@
  *                DAE, and IDA, CVODE and ARKODE on the rotary-inertia ODE
  *                with the same J = 2e-3 kg m^2/m (DYN_ARKODE_DURATION
  *                may shorten ARKODE's run); steps, Jacobian
- *                evaluations, wall time, ratio to real time;
+ *                evaluations, wall time, ratio to real time; and the IDA
+ *                run again with SUNDIALS' own serial vector operations
+ *                (dyn_ida_dae_massless_sundials_nvector: Debian builds them
+ *                unoptimized, nvector_fast.h replaces them) for the
+ *                before/after ratio in the same run;
  *   jacobian_*   IDA on the DAE with SUNLinSol_Dense and IDA's internal
  *                difference-quotient Jacobian against SUNLinSol_KLU with
  *                the analytic one, S1 on N = 16, 64, 256 elements, the two
@@ -132,20 +136,14 @@ static stability_ctx *s1_context(int n, const char *root, gallop_model **mp)
   if (!c) { fprintf(stderr, "bench: S1 on %d elements: %s\n", n, err); model_free(m); return NULL; }
   if (n > BENCH_FIT_MAX_N) {
     gallop_system *s = c->s;
-    double *r = malloc((size_t)s->nq * sizeof *r), *K0 = malloc((size_t)s->nnz * sizeof *K0);
-    const gallop_params p = { 0.0, 1.0 };
-    if (!r || !K0 || system_forces(s, c->q, NULL, p, r, K0, NULL, NULL)) {
+    if (system_set_rayleigh(s, c->q, fit64_a, fit64_b)) {
       fprintf(stderr, "bench: K0 on %d elements failed\n", n);
-      free(r); free(K0);
       stability_free(c);
       model_free(m);
       return NULL;
     }
-    free(r);
-    free(s->K0);
-    s->K0 = K0;
-    s->ray_a = c->fit.a = fit64_a;
-    s->ray_b = c->fit.b = fit64_b;
+    c->fit.a = fit64_a;
+    c->fit.b = fit64_b;
     c->fit.active = 1;
   }
   *mp = m;
@@ -367,7 +365,10 @@ static void dyn_case_free(dyn_case *dc)
 }
 
 /* One run; the statistics in *res.  0 on success. */
-static int dyn_case_run(dyn_case *dc, const dyn_integrator_type *T, double J, double duration, int dense_fd,
+#define RUN_DENSE_FD 1u      /* IDA: SUNLinSol_Dense + difference quotients */
+#define RUN_PLAIN_NVECTOR 2u /* IDA: SUNDIALS' own (Debian: unoptimized) vector operations */
+
+static int dyn_case_run(dyn_case *dc, const dyn_integrator_type *T, double J, double duration, unsigned flags,
                         dyn_result *res)
 {
   char err[1024];
@@ -383,7 +384,8 @@ static int dyn_case_run(dyn_case *dc, const dyn_integrator_type *T, double J, do
   o.rtol = 1e-6;
   o.duration = duration;
   o.output_step = 0.05;
-  o.ida_jacobian = dense_fd ? DYN_IDA_DENSE_FD : DYN_IDA_KLU_ANALYTIC;
+  o.ida_jacobian = (flags & RUN_DENSE_FD) ? DYN_IDA_DENSE_FD : DYN_IDA_KLU_ANALYTIC;
+  o.plain_nvector = (flags & RUN_PLAIN_NVECTOR) != 0;
   const int rc = dyn_run(T, &p, &o, NULL, NULL, res);
   if (rc) fprintf(stderr, "bench: %s N = %d: %s\n", T->name, dc->n_elements, res->message);
   dyn_problem_free(&p);
@@ -411,22 +413,28 @@ typedef struct {
   dyn_result r;
 } dyn_row;
 
-static void bench_dynamics(const char *root, dyn_row rows[4])
+#define DYN_ROWS 5
+
+/* The four integrator rows, then IDA again with SUNDIALS' own vector
+ * operations: the before/after of nvector_fast.h in the same run. */
+static void bench_dynamics(const char *root, dyn_row rows[DYN_ROWS])
 {
   dyn_case dc;
   if (dyn_case_init(&dc, root, 16, 10.0)) { dyn_case_free(&dc); return; }
-  const dyn_integrator_type *T[4] = { &dyn_ida, &dyn_ida, &dyn_cvode, &dyn_arkode };
-  const char *bench[4] = { "dyn_ida_dae_massless", "dyn_ida_rotary_J2e-3", "dyn_cvode_rotary_J2e-3",
-                           "dyn_arkode_rotary_J2e-3" };
-  for (int k = 0; k < 4; k++) {
+  const dyn_integrator_type *T[DYN_ROWS] = { &dyn_ida, &dyn_ida, &dyn_cvode, &dyn_arkode, &dyn_ida };
+  const char *bench[DYN_ROWS] = { "dyn_ida_dae_massless", "dyn_ida_rotary_J2e-3", "dyn_cvode_rotary_J2e-3",
+                                  "dyn_arkode_rotary_J2e-3", "dyn_ida_dae_massless_sundials_nvector" };
+  for (int k = 0; k < DYN_ROWS; k++) {
     rows[k].label = bench[k];
-    rows[k].J = k == 0 ? 0.0 : DYN_J;
+    rows[k].J = (k == 0 || k == 4) ? 0.0 : DYN_J;
     rows[k].duration = k == 3 ? DYN_ARKODE_DURATION : DYN_DURATION;
-    dyn_case_run(&dc, T[k], rows[k].J, rows[k].duration, 0, &rows[k].r);
+    dyn_case_run(&dc, T[k], rows[k].J, rows[k].duration, k == 4 ? RUN_PLAIN_NVECTOR : 0, &rows[k].r);
     record_dyn(bench[k], 16, rows[k].duration, &rows[k].r);
     fprintf(stderr, "bench: %-26s %6.0f s simulated: %ld steps, %ld Jacobians, %.2f s wall\n", bench[k],
             rows[k].duration, rows[k].r.stats.steps, rows[k].r.stats.jac_evals, rows[k].r.stats.wall_time);
   }
+  record("dyn_ida_sundials_nvector_over_fast", 16, "wall_time_ratio",
+         rows[4].r.stats.wall_time / rows[0].r.stats.wall_time, "-");
   dyn_case_free(&dc);
 }
 
@@ -451,7 +459,7 @@ static void bench_jacobian(const char *root, jac_row rows[3])
     rows[k].duration = dense_duration(ns[k]);
     if (dyn_case_init(&dc, root, ns[k], 10.0)) { dyn_case_free(&dc); continue; }
     dyn_case_run(&dc, &dyn_ida, 0.0, rows[k].duration, 0, &rows[k].klu);
-    dyn_case_run(&dc, &dyn_ida, 0.0, rows[k].duration, 1, &rows[k].dense);
+    dyn_case_run(&dc, &dyn_ida, 0.0, rows[k].duration, RUN_DENSE_FD, &rows[k].dense);
     record_dyn("jacobian_analytic_klu", ns[k], rows[k].duration, &rows[k].klu);
     record_dyn("jacobian_dense_fd", ns[k], rows[k].duration, &rows[k].dense);
     record("jacobian_dense_fd_over_klu", ns[k], "wall_time_ratio",
@@ -559,7 +567,7 @@ int main(int argc, char **argv)
   }
   if (want(sel, "continuation")) tc = bench_continuation(root);
   if (want(sel, "sweep")) tsw = bench_sweep(root, &npts, &smax, &Wmax);
-  dyn_row dr[4];
+  dyn_row dr[DYN_ROWS];
   memset(dr, 0, sizeof dr);
   if (want(sel, "dynamics")) bench_dynamics(root, dr);
   jac_row jr[3];
@@ -589,11 +597,12 @@ int main(int argc, char **argv)
   if (want(sel, "dynamics")) {
     printf("| S1, 10 m/s, rtol 1e-6 | simulated, s | steps | Jacobians | wall, s | x real time |\n"
            "|---|---|---|---|---|---|\n");
-    for (int k = 0; k < 4; k++)
+    for (int k = 0; k < DYN_ROWS; k++)
       printf("| %s | %g | %ld | %ld | %.3g | %.0f |\n", dr[k].label, dr[k].duration, dr[k].r.stats.steps,
              dr[k].r.stats.jac_evals, dr[k].r.stats.wall_time,
              (dr[k].r.failed ? dr[k].r.t : dr[k].duration) / dr[k].r.stats.wall_time);
-    printf("\n");
+    printf("\nIDA with SUNDIALS' own vector operations over IDA with nvector_fast.h (same run): %.2f\n\n",
+           dr[4].r.stats.wall_time / dr[0].r.stats.wall_time);
   }
   if (want(sel, "jacobian")) {
     printf("| IDA, S1 DAE, 10 m/s | N | simulated, s | steps KLU / dense | Jacobians KLU / dense | wall KLU, s | "

@@ -8,6 +8,7 @@
  * with the analytic Jacobian df/dz = ode_rotary_jacobian.
  */
 #include "dynamics.h"
+#include "../core/nvector_fast.h"
 
 #include <arkode/arkode_arkstep.h>
 #include <nvector/nvector_serial.h>
@@ -63,7 +64,7 @@ static int ark_create(void **state, dyn_problem *p, const dyn_options *o, char *
   if (!st) { snprintf(err, errlen, "ARKODE: out of memory"); return -1; }
   st->p = p;
   CHECK(SUNContext_Create(NULL, &st->ctx), "SUNContext_Create");
-  st->y = N_VNew_Serial(p->n, st->ctx);
+  st->y = nvector_fast_new(p->n, st->ctx);
   if (!st->y) { snprintf(err, errlen, "ARKODE: N_VNew_Serial failed"); return -1; }
   memcpy(N_VGetArrayPointer(st->y), p->y0, (size_t)p->n * sizeof(double));
   st->mem = ARKStepCreate(NULL, ark_rhs, 0.0, st->y, st->ctx);

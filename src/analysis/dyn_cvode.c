@@ -9,6 +9,7 @@
  * Jacobian df/dz = ode_rotary_jacobian; CVODE forms I - gamma J itself.
  */
 #include "dynamics.h"
+#include "../core/nvector_fast.h"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -64,7 +65,7 @@ static int cv_create(void **state, dyn_problem *p, const dyn_options *o, char *e
   if (!st) { snprintf(err, errlen, "CVODE: out of memory"); return -1; }
   st->p = p;
   CHECK(SUNContext_Create(NULL, &st->ctx), "SUNContext_Create");
-  st->y = N_VNew_Serial(p->n, st->ctx);
+  st->y = nvector_fast_new(p->n, st->ctx);
   if (!st->y) { snprintf(err, errlen, "CVODE: N_VNew_Serial failed"); return -1; }
   memcpy(N_VGetArrayPointer(st->y), p->y0, (size_t)p->n * sizeof(double));
   st->mem = CVodeCreate(CV_BDF, st->ctx);

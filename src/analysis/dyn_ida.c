@@ -16,6 +16,7 @@
  * internal difference-quotient Jacobian instead of KLU and ida_jac.
  */
 #include "dynamics.h"
+#include "../core/nvector_fast.h"
 
 #include <idas/idas.h>
 #include <nvector/nvector_serial.h>
@@ -118,9 +119,10 @@ static int ida_create(void **state, dyn_problem *p, const dyn_options *o, char *
     }
   }
   CHECK(SUNContext_Create(NULL, &st->ctx), "SUNContext_Create");
-  st->y = N_VNew_Serial(p->n, st->ctx);
-  st->yp = N_VNew_Serial(p->n, st->ctx);
-  st->id = N_VNew_Serial(p->n, st->ctx);
+  N_Vector (*vec_new)(sunindextype, SUNContext) = o->plain_nvector ? N_VNew_Serial : nvector_fast_new;
+  st->y = vec_new(p->n, st->ctx);
+  st->yp = vec_new(p->n, st->ctx);
+  st->id = vec_new(p->n, st->ctx);
   if (!st->y || !st->yp || !st->id) { snprintf(err, errlen, "IDA: N_VNew_Serial failed"); return -1; }
   memcpy(N_VGetArrayPointer(st->y), p->y0, (size_t)p->n * sizeof(double));
   memcpy(N_VGetArrayPointer(st->yp), p->yp0, (size_t)p->n * sizeof(double));

@@ -34,6 +34,7 @@ void dyn_options_default(dyn_options *o)
   o->max_steps = 100000;
   o->max_order = 0;
   o->ida_jacobian = DYN_IDA_KLU_ANALYTIC;
+  o->plain_nvector = 0;
 }
 
 const dyn_integrator_type *const dyn_integrators[] = { &dyn_ida, &dyn_cvode, &dyn_arkode, NULL };

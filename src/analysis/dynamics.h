@@ -96,6 +96,9 @@ typedef struct {
                                internal difference-quotient Jacobian (no
                                IDASetJacFn), the baseline that bench/bench.c
                                measures the analytic sparse Jacobian against */
+  int plain_nvector;        /* ida only, benchmark only: 1 = SUNDIALS' own serial
+                               vector operations (Debian builds them without
+                               optimization) instead of nvector_fast.h's */
 } dyn_options;
 
 

@@ -5,6 +5,7 @@
  * report instead of being printed.
  */
 #include "newton_kinsol.h"
+#include "../core/nvector_fast.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -77,9 +78,9 @@ newton_kinsol *nk_create(sunindextype n, sunindextype nnz, const sunindextype *c
   memcpy(nk->colptr, colptr, ((size_t)n + 1) * sizeof *colptr);
   memcpy(nk->rowind, rowind, (size_t)nnz * sizeof *rowind);
   if (SUNContext_Create(NULL, &nk->ctx)) goto fail;
-  nk->u = N_VNew_Serial(n, nk->ctx);
-  nk->us = N_VNew_Serial(n, nk->ctx);
-  nk->fs = N_VNew_Serial(n, nk->ctx);
+  nk->u = nvector_fast_new(n, nk->ctx);
+  nk->us = nvector_fast_new(n, nk->ctx);
+  nk->fs = nvector_fast_new(n, nk->ctx);
   nk->A = SUNSparseMatrix(n, n, nnz, CSC_MAT, nk->ctx);
   if (!nk->u || !nk->us || !nk->fs || !nk->A) goto fail;
   nk->LS = SUNLinSol_KLU(nk->u, nk->A, nk->ctx);
