@@ -32,14 +32,7 @@
 /* Install a Rayleigh damping (a, b, K0 = the tangent at q) by hand. */
 static void install_damping(gallop_system *s, const double *q, double a, double b)
 {
-  double *r = malloc((size_t)s->nq * sizeof *r);
-  free(s->K0);
-  s->K0 = malloc((size_t)s->nnz * sizeof *s->K0);
-  gallop_params p = { 0.0, 1.0 };
-  cr_assert_eq(system_forces(s, q, NULL, p, r, s->K0, NULL, NULL), 0);
-  s->ray_a = a;
-  s->ray_b = b;
-  free(r);
+  cr_assert_eq(system_set_rayleigh(s, q, a, b), 0);
 }
 
 /* Worst per-column relative error of an analytic CSC matrix against a dense

@@ -19,9 +19,7 @@ int damping_fit_rayleigh(gallop_dae *d, const double *q0, double ratio,
   snprintf(fit->modes[0], sizeof fit->modes[0], "%s", name1);
   snprintf(fit->modes[1], sizeof fit->modes[1], "%s", name2);
   /* the still-air modes without any damping */
-  s->ray_a = s->ray_b = 0.0;
-  free(s->K0);
-  s->K0 = NULL;
+  system_set_rayleigh(s, q0, 0.0, 0.0);
   modes_result mr;
   char e2[512];
   if (modes_compute(d, q0, 0.0, 1, &mr, e2, sizeof e2)) {
@@ -46,20 +44,12 @@ int damping_fit_rayleigh(gallop_dae *d, const double *q0, double ratio,
   fit->a = 2.0 * ratio * w1 * w2 / (w1 + w2);
   fit->b = 2.0 * ratio / (w1 + w2);
   /* K0: the tangent at the still-air equilibrium */
-  double *r = malloc((size_t)s->nq * sizeof *r);
-  double *K0 = malloc((size_t)s->nnz * sizeof *K0);
-  if (!r || !K0) { free(r); free(K0); snprintf(err, errlen, "damping: out of memory"); return 3; }
-  const gallop_params p = { 0.0, 1.0 };
-  const int rc = system_forces(s, q0, NULL, p, r, K0, NULL, NULL);
-  free(r);
+  const int rc = system_set_rayleigh(s, q0, fit->a, fit->b);
+  if (rc < 0) { snprintf(err, errlen, "damping: out of memory"); return 3; }
   if (rc) {
-    free(K0);
     snprintf(err, errlen, "damping: the assembly failed at W = 0 (system_forces code %d)", rc);
     return 4;
   }
-  s->K0 = K0;
-  s->ray_a = fit->a;
-  s->ray_b = fit->b;
   fit->active = 1;
   return 0;
 }

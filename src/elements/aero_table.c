@@ -15,8 +15,9 @@
  *
  * Each coefficient is interpolated by a GSL periodic cubic spline on alpha in
  * radians, with the last knot set exactly to alpha_0 + 2 pi.  Evaluation uses
- * no gsl_interp_accel (the binary search runs on every call), so the table is
- * read-only after construction and aero_table_eval is re-entrant.
+ * a gsl_interp_accel local to the call (one binary search shared by the three
+ * coefficients, which have the same knots), so the table is read-only after
+ * construction and aero_table_eval is re-entrant.
  */
 #include "aero_table.h"
 
@@ -274,13 +275,16 @@ void aero_table_eval(const aero_table *t, double alpha, double c[3], double dc[3
   if (r < 0.0) r += t->period;
   if (r >= t->period) r -= t->period;
   const double x = t->alpha0 + r;
+  /* The three splines share their knots: one interval search (the first
+   * call misses the cache of this local accelerator), then cache hits. */
+  gsl_interp_accel acc = { 0, 0, 0 };
   for (int k = 0; k < 3; k++) {
     double y = 0.0;
-    gsl_spline_eval_e(t->sp[k], x, NULL, &y);
+    gsl_spline_eval_e(t->sp[k], x, &acc, &y);
     c[k] = y;
     if (dc != NULL) {
       double d = 0.0;
-      gsl_spline_eval_deriv_e(t->sp[k], x, NULL, &d);
+      gsl_spline_eval_deriv_e(t->sp[k], x, &acc, &d);
       dc[k] = d;
     }
   }

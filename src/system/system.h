@@ -52,14 +52,18 @@ typedef struct {
   beam_curvature *beam_cv;  /* per beam element: its curved reference (nodal tangents) */
   int *aero_slot;           /* 324 per aero element                           */
 
-  /* Rayleigh damping C = a M + b K0 (K0: values in the pattern), if set. */
+  /* Rayleigh damping C = a M + b K0, installed by system_set_rayleigh:
+   * K0 in the pattern (for the Jacobian) and C by rows (for the residual). */
   double ray_a, ray_b;
   double *K0;
+  sunindextype *ray_rowptr, *ray_colind;  /* CSR of C: nq + 1, its nonzeros */
+  double *ray_val;
 
   /* scratch, so that the assembly allocates nothing */
   double *xnode;            /* 3*nnodes current positions  */
   double *Rnode;            /* 9*nnodes current rotations  */
-  double *Tnode;            /* 9*nnodes T(theta)           */
+  double *Tnode;            /* 9*nnodes T(theta), of the last system_forces
+                               call that asked for K or C */
   double *vnode;            /* 3*nnodes translational rates */
 } gallop_system;
 
@@ -74,6 +78,14 @@ void system_free(gallop_system *s);
  */
 int system_forces(gallop_system *s, const double *q, const double *qd,
                   gallop_params p, double *r, double *K, double *C, double *FW);
+
+/*
+ * Rayleigh damping C = a M + b K0, K0 the tangent at the equilibrium q0 in
+ * still air (W = 0, lambda = 1); a = b = 0 removes it.  Returns 0, the
+ * system_forces code of the K0 assembly, or -1 (out of memory; no damping
+ * is then installed).
+ */
+int system_set_rayleigh(gallop_system *s, const double *q0, double a, double b);
 
 /* Current position x (3) and rotation R (9) of a node. */
 void system_node_state(const gallop_system *s, const double *q, int node,

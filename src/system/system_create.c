@@ -274,6 +274,6 @@ void system_free(gallop_system *s)
   if (!s) return;
   free(s->eq); free(s->tdof); free(s->is_trans); free(s->node_mass); free(s->trib); free(s->Rb);
   free(s->colptr); free(s->rowind); free(s->diag); free(s->beam_slot); free(s->aero_slot); free(s->beam_cv);
-  free(s->K0); free(s->xnode); free(s->Rnode); free(s->Tnode); free(s->vnode);
+  free(s->K0); free(s->ray_rowptr); free(s->ray_colind); free(s->ray_val); free(s->xnode); free(s->Rnode); free(s->Tnode); free(s->vnode);
   free(s);
 }

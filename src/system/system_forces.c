@@ -18,7 +18,11 @@
 /* Beyond this the rotation vector parametrization is near its singularity. */
 #define THETA_LIMIT (0.9 * M_PI)
 
-static void gather_nodes(gallop_system *s, const double *q, const double *qd, double *theta_max)
+/* The nodal positions, velocities and rotations; the tangent operators T
+ * only when a Jacobian is wanted (with_T), since only the tangents use
+ * them (a residual-only call leaves Tnode as it was). */
+static void gather_nodes(gallop_system *s, const double *q, const double *qd, int with_T,
+                         double *theta_max)
 {
   const gallop_model *m = s->model;
   *theta_max = 0.0;
@@ -35,7 +39,7 @@ static void gather_nodes(gallop_system *s, const double *q, const double *qd, do
     double E[9];
     so3_exp(th, E);
     mat3_mul(E, s->Rb + 9 * i, s->Rnode + 9 * i);
-    so3_tangent(th, s->Tnode + 9 * i);
+    if (with_T) so3_tangent(th, s->Tnode + 9 * i);
   }
 }
 
@@ -170,23 +174,24 @@ static void assemble_eccentricity(gallop_system *s, double lambda, double *r, do
   }
 }
 
-/* Rayleigh damping: r += (a M + b K0) qd, C += a M + b K0. */
+/* Rayleigh damping: r += (a M + b K0) qd (by rows), C += a M + b K0. */
 static void assemble_damping(const gallop_system *s, const double *qd, double *r, double *C)
 {
-  if (!s->K0 && s->ray_a == 0.0) return;
-  for (int j = 0; j < s->nq && s->K0 && s->ray_b != 0.0; j++)
-    for (sunindextype p = s->colptr[j]; p < s->colptr[j + 1]; p++) {
-      const double c = s->ray_b * s->K0[p];
-      if (qd) r[s->rowind[p]] += c * qd[j];
-      if (C) C[p] += c;
+  if (!s->ray_rowptr) return;
+  if (qd)
+    for (int i = 0; i < s->nq; i++) {
+      double sum = 0.0;
+      for (sunindextype k = s->ray_rowptr[i]; k < s->ray_rowptr[i + 1]; k++)
+        sum += s->ray_val[k] * qd[s->ray_colind[k]];
+      r[i] += sum;
     }
+  if (!C) return;
+  if (s->K0)
+    for (sunindextype p = 0; p < s->nnz; p++) C[p] += s->ray_b * s->K0[p];
   for (int i = 0; i < s->nnodes; i++)
     for (int k = 0; k < 3; k++) {
       const int d = s->eq[6 * i + k];
-      if (d < 0) continue;
-      const double c = s->ray_a * s->node_mass[i];
-      if (qd) r[d] += c * qd[d];
-      if (C) C[s->diag[d]] += c;
+      if (d >= 0) C[s->diag[d]] += s->ray_a * s->node_mass[i];
     }
 }
 
@@ -200,7 +205,7 @@ int system_forces(gallop_system *s, const double *q, const double *qd,
   if (C) memset(C, 0, (size_t)s->nnz * sizeof *C);
   if (FW) memset(FW, 0, (size_t)s->nq * sizeof *FW);
 
-  gather_nodes(s, q, qd, &theta_max);
+  gather_nodes(s, q, qd, K != NULL || C != NULL, &theta_max);
   if (theta_max > THETA_LIMIT) return 2;
   const int bad = assemble_beams(s, r, K);
   if (m->has_aero) assemble_aero(s, p.W, r, K, C, FW);
