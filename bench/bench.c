@@ -30,9 +30,10 @@
  *                the analytic one, S1 on N = 16, 64, 256 elements, the two
  *                back to back on the same duration (shorter for larger N,
  *                see dense_duration: the ratio is what counts);
- *   eigen_*      the least stable modes at 10 m/s: dense pencil (modes.h,
- *                dggev) against shift-invert Arnoldi (modes_arpack.h) for
- *                S1 on N = 64 ... 1024 elements (dense up to N = 256).
+ *   eigen_*      the least stable modes at 10 m/s: modes_compute_with
+ *                MODES_DENSE (dggev) against MODES_ARNOLDI (shift-invert,
+ *                modes_arpack.h, with the shapes classified) for S1 on
+ *                N = 64 ... 1024 elements (dense up to N = 256).
  *
  * An optional second argument selects sections by name (comma separated:
  * scaling, continuation, sweep, dynamics, jacobian, eigen; the CSV then
@@ -107,45 +108,18 @@ static gallop_model *s1_model(int n, const char *root, int damping_block)
 }
 
 /*
- * S1 on n elements at its still-air equilibrium with its Rayleigh damping.
- * The fit (damping.h) needs the still-air modes from the DENSE pencil, which
- * takes minutes beyond n = 128 elements; there the coefficients a, b fitted
- * on 64 elements are installed as damping.c does (K0 the still-air tangent
- * of this mesh): the two fitted frequencies change by well under 1 % from
- * 64 elements on, the bench compares solvers, not meshes.
+ * S1 on n elements at its still-air equilibrium with its Rayleigh damping,
+ * fitted on this mesh (damping.c; above MODES_ARPACK_MIN_N unknowns from the
+ * Arnoldi modes, modes.h).
  */
-#define BENCH_FIT_MAX_N 128
-static double fit64_a = NAN, fit64_b = NAN;
-
 static stability_ctx *s1_context(int n, const char *root, gallop_model **mp)
 {
   char err[1024];
   *mp = NULL;
-  if (n > BENCH_FIT_MAX_N && isnan(fit64_a)) {
-    gallop_model *m64 = s1_model(64, root, 1);
-    stability_ctx *c64 = m64 ? stability_create(m64, err, sizeof err) : NULL;
-    if (!c64) { fprintf(stderr, "bench: S1 on 64 elements: %s\n", err); model_free(m64); return NULL; }
-    fit64_a = c64->fit.a;
-    fit64_b = c64->fit.b;
-    stability_free(c64);
-    model_free(m64);
-  }
-  gallop_model *m = s1_model(n, root, n <= BENCH_FIT_MAX_N);
+  gallop_model *m = s1_model(n, root, 1);
   if (!m) return NULL;
   stability_ctx *c = stability_create(m, err, sizeof err);
   if (!c) { fprintf(stderr, "bench: S1 on %d elements: %s\n", n, err); model_free(m); return NULL; }
-  if (n > BENCH_FIT_MAX_N) {
-    gallop_system *s = c->s;
-    if (system_set_rayleigh(s, c->q, fit64_a, fit64_b)) {
-      fprintf(stderr, "bench: K0 on %d elements failed\n", n);
-      stability_free(c);
-      model_free(m);
-      return NULL;
-    }
-    c->fit.a = fit64_a;
-    c->fit.b = fit64_b;
-    c->fit.active = 1;
-  }
   *mp = m;
   return c;
 }
@@ -332,27 +306,18 @@ static int dyn_case_init(dyn_case *dc, const char *root, int n, double W)
   dc->dq = calloc((size_t)s->nq, sizeof *dc->dq);
   dc->qd = calloc((size_t)s->nq, sizeof *dc->qd);
   if (!dc->dq || !dc->qd) return -1;
-  /* the start of `gallop run`: x = AMP Re(phi), x' = AMP Re(s phi) of the
-   * least stable mode from the dense pencil while it is cheap (nq < 1200,
-   * i.e. up to about 200 elements); beyond, the geometric shape
-   * in-plane-antisymmetric-1 at rest (modes_arpack gives no shapes) */
+  /* the start of `gallop run`: the least stable mode of the linearization
+   * (modes_initial_motion; Arnoldi above MODES_ARPACK_MIN_N unknowns) */
   const double amp = 0.01;
   modes_result mr;
-  if (s->nq < 1200 && modes_compute(dc->c->d, dc->c->q, W, 0, &mr, err, sizeof err) == 0) {
-    const int k = modes_least_stable(&mr);
-    if (k >= 0) {
-      const gallop_mode *md = &mr.modes[k];
-      const double *re = mr.shape_re + (size_t)k * s->nq, *im = mr.shape_im + (size_t)k * s->nq;
-      for (int i = 0; i < s->nq; i++) {
-        dc->dq[i] = amp * re[i];
-        dc->qd[i] = amp * (md->sigma * re[i] - md->omega * im[i]);
-      }
-    }
-    modes_result_free(&mr);
-  } else if (dyn_mode_shape(s, dc->c->q, "in-plane-antisymmetric-1", amp, dc->dq, err, sizeof err)) {
-    fprintf(stderr, "bench: %s\n", err);
+  if (modes_compute(dc->c->d, dc->c->q, W, 0, &mr, err, sizeof err)) {
+    fprintf(stderr, "bench: N = %d: %s\n", n, err);
     return -1;
   }
+  const int k = modes_least_stable(&mr);
+  if (k >= 0) modes_initial_motion(&mr, k, amp, dc->dq, dc->qd);
+  modes_result_free(&mr);
+  if (k < 0) { fprintf(stderr, "bench: N = %d: no oscillatory mode to start from\n", n); return -1; }
   return 0;
 }
 
@@ -473,7 +438,6 @@ static void bench_jacobian(const char *root, jac_row rows[3])
 
 /* ---- eigenvalues: dense pencil against shift-invert Arnoldi ---------------- */
 
-#define EIGEN_NEV 30
 #define EIGEN_DENSE_MAX_N 256
 
 typedef struct {
@@ -500,12 +464,12 @@ static void bench_eigen(const char *root, eig_row rows[4])
     }
     e->n_dae = c->d->n;
     double t0 = now();
-    arpack_result ar;
-    if (modes_arpack_compute(c->d, c->q, 10.0, EIGEN_NEV, 0, 0.0, 0.0, &ar, err, sizeof err) == 0) {
+    modes_result ma;
+    if (modes_compute_with(c->d, c->q, 10.0, 0, MODES_ARNOLDI, &ma, err, sizeof err) == 0) {
       e->t_arpack = now() - t0;
-      const int ka = arpack_least_stable(&ar);
-      if (ka >= 0) { e->sigma_arpack = ar.eig[ka].sigma; e->f_arpack = ar.eig[ka].freq_hz; }
-      arpack_result_free(&ar);
+      const int ka = modes_least_stable(&ma);
+      if (ka >= 0) { e->sigma_arpack = ma.modes[ka].sigma; e->f_arpack = ma.modes[ka].freq_hz; }
+      modes_result_free(&ma);
     } else
       fprintf(stderr, "bench: %s\n", err);
     record("eigen_arpack_shift_invert", ns[k], "seconds", e->t_arpack, "s");
@@ -514,7 +478,7 @@ static void bench_eigen(const char *root, eig_row rows[4])
     if (ns[k] <= EIGEN_DENSE_MAX_N) {
       modes_result mr;
       t0 = now();
-      if (modes_compute(c->d, c->q, 10.0, 0, &mr, err, sizeof err) == 0) {
+      if (modes_compute_with(c->d, c->q, 10.0, 0, MODES_DENSE, &mr, err, sizeof err) == 0) {
         e->t_dense = now() - t0;
         const int kd = modes_least_stable(&mr);
         if (kd >= 0) { e->sigma_dense = mr.modes[kd].sigma; e->f_dense = mr.modes[kd].freq_hz; }
@@ -616,7 +580,7 @@ int main(int argc, char **argv)
   }
   if (want(sel, "eigen")) {
     printf("| eigenvalues at 10 m/s | N | DAE unknowns | dense dggev, s | Arnoldi (nev %d), s | least stable "
-           "dense: sigma 1/s, f Hz | Arnoldi: sigma 1/s, f Hz |\n|---|---|---|---|---|---|---|\n", EIGEN_NEV);
+           "dense: sigma 1/s, f Hz | Arnoldi: sigma 1/s, f Hz |\n|---|---|---|---|---|---|---|\n", MODES_ARNOLDI_NEV);
     for (int k = 0; k < 4; k++)
       printf("| dense vs shift-invert | %d | %d | %.3g | %.3g | %.6g, %.6f | %.6g, %.6f |\n", er[k].n, er[k].n_dae,
              er[k].t_dense, er[k].t_arpack, er[k].sigma_dense, er[k].f_dense, er[k].sigma_arpack, er[k].f_arpack);

@@ -13,6 +13,13 @@ int damping_fit_rayleigh(gallop_dae *d, const double *q0, double ratio,
                          const char *name1, const char *name2,
                          rayleigh_fit *fit, char *err, size_t errlen)
 {
+  return damping_fit_rayleigh_with(d, q0, ratio, name1, name2, MODES_AUTO, fit, err, errlen);
+}
+
+int damping_fit_rayleigh_with(gallop_dae *d, const double *q0, double ratio,
+                              const char *name1, const char *name2, modes_method method,
+                              rayleigh_fit *fit, char *err, size_t errlen)
+{
   gallop_system *s = d->sys;
   memset(fit, 0, sizeof *fit);
   fit->ratio = ratio;
@@ -22,18 +29,16 @@ int damping_fit_rayleigh(gallop_dae *d, const double *q0, double ratio,
   system_set_rayleigh(s, q0, 0.0, 0.0);
   modes_result mr;
   char e2[512];
-  if (modes_compute(d, q0, 0.0, 1, &mr, e2, sizeof e2)) {
+  if (modes_compute_with(d, q0, 0.0, 1, method, &mr, e2, sizeof e2)) {
     snprintf(err, errlen, "damping: still-air modes failed: %s", e2);
     return 1;
   }
   const char *names[2] = { name1, name2 };
   for (int k = 0; k < 2; k++) {
-    const gallop_mode *md = modes_find(&mr, names[k]);
+    const gallop_mode *md = modes_find_named(&mr, names[k], e2, sizeof e2);
     if (!md || !(md->omega > 0)) {
-      size_t used = (size_t)snprintf(err, errlen, "damping: mode '%s' not found among the still-air modes (lowest:", names[k]);
-      for (int j = 0; j < mr.nmodes && j < 8 && used < errlen; j++)
-        used += (size_t)snprintf(err + used, errlen - used, " %s", mr.modes[j].name);
-      if (used < errlen) snprintf(err + used, errlen - used, ")");
+      if (md) snprintf(e2, sizeof e2, "mode '%s' is not oscillatory", names[k]);
+      snprintf(err, errlen, "damping: still-air modes: %s", e2);
       modes_result_free(&mr);
       return 2;
     }
@@ -56,13 +61,19 @@ int damping_fit_rayleigh(gallop_dae *d, const double *q0, double ratio,
 
 int damping_setup(gallop_dae *d, const double *q0, rayleigh_fit *fit, char *err, size_t errlen)
 {
+  return damping_setup_with(d, q0, MODES_AUTO, fit, err, errlen);
+}
+
+int damping_setup_with(gallop_dae *d, const double *q0, modes_method method, rayleigh_fit *fit,
+                       char *err, size_t errlen)
+{
   const gallop_model *m = d->sys->model;
   if (!m->has_damping) {
     memset(fit, 0, sizeof *fit);
     return 0;
   }
-  return damping_fit_rayleigh(d, q0, m->damping_ratio, m->damping_modes[0], m->damping_modes[1],
-                              fit, err, errlen);
+  return damping_fit_rayleigh_with(d, q0, m->damping_ratio, m->damping_modes[0], m->damping_modes[1],
+                                   method, fit, err, errlen);
 }
 
 double rayleigh_ratio(const rayleigh_fit *fit, double omega)

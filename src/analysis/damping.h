@@ -18,6 +18,7 @@
 #include <stdio.h>
 
 #include "../system/dae.h"
+#include "modes.h"
 
 typedef struct {
   int active;            /* 0: no damping (a = b = 0)                        */
@@ -34,9 +35,18 @@ int damping_fit_rayleigh(gallop_dae *d, const double *q0, double ratio,
                          const char *name1, const char *name2,
                          rayleigh_fit *fit, char *err, size_t errlen);
 
+/* The same with the eigensolver of the still-air modes chosen (modes.h;
+ * damping_fit_rayleigh is MODES_AUTO).  With MODES_ARNOLDI the two modes must
+ * be among the lowest (the Arnoldi set), else the error says so. */
+int damping_fit_rayleigh_with(gallop_dae *d, const double *q0, double ratio,
+                              const char *name1, const char *name2, modes_method method,
+                              rayleigh_fit *fit, char *err, size_t errlen);
+
 /* The model's `damping` block (no block: fit->active = 0, nothing set). */
 int damping_setup(gallop_dae *d, const double *q0, rayleigh_fit *fit,
                   char *err, size_t errlen);
+int damping_setup_with(gallop_dae *d, const double *q0, modes_method method, rayleigh_fit *fit,
+                       char *err, size_t errlen);
 
 /* Rayleigh damping ratio at circular frequency omega. */
 double rayleigh_ratio(const rayleigh_fit *fit, double omega);

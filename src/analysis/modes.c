@@ -1,7 +1,11 @@
 /*
- * modes.c -- the pencil eigenproblem of the linearized DAE (LAPACK dggev),
- * the filtering of infinite eigenvalues and the classification of the mode
- * shapes (see modes.h for the rule).
+ * modes.c -- the pencil eigenproblem of the linearized DAE, dense (LAPACK
+ * dggev) or sparse (shift-invert Arnoldi, modes_arpack.c), the filtering of
+ * infinite eigenvalues and the classification of the mode shapes (see
+ * modes.h for the rule).  Both solvers only fill the eigenvalues and the
+ * normalized shapes; the classification, the order and the names are
+ * finish_modes' for both, so that a mode has the same name whichever solver
+ * found it.
  */
 #include "modes.h"
 
@@ -10,6 +14,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "modes_arpack.h"
 
 extern void dggev_(const char *jobvl, const char *jobvr, const int *n, double *a, const int *lda,
                    double *b, const int *ldb, double *alphar, double *alphai, double *beta,
@@ -97,7 +103,7 @@ static int cmp_modes(const void *pa, const void *pb)
 }
 
 /* Classify one shape (complex, nq) into the family fields of md. */
-static void classify(const gallop_system *s, const double *q, const double complex *phi,
+static void classify(const gallop_system *s, const double complex *phi,
                      const double c[3], const double nv[3], const double o[3], const int *mirror,
                      gallop_mode *md)
 {
@@ -132,7 +138,6 @@ static void classify(const gallop_system *s, const double *q, const double compl
     Eo += mi * creal(ao[i] * conj(ao[i]));
     Et += Ji * creal(tw * conj(tw));
   }
-  (void)q;
   const double tot = Ec + En + Eo + Et;
   md->frac_out = tot > 0 ? Eo / tot : 0;
   md->frac_in = tot > 0 ? (Ec + En) / tot : 0;
@@ -187,44 +192,145 @@ static void store_shape(modes_result *res, int k, const double complex *phi)
   }
 }
 
-int modes_compute(gallop_dae *d, const double *q, double W, int undamped,
-                  modes_result *res, char *err, size_t errlen)
+int modes_classifier_init(modes_classifier *k, const gallop_system *s, const double *q)
+{
+  k->s = s;
+  k->mirror = malloc((size_t)s->model->nnodes * sizeof *k->mirror);
+  if (!k->mirror) return -1;
+  mode_frame(s, q, k->c, k->n, k->o);
+  mirror_map(s->model, k->mirror);
+  return 0;
+}
+
+void modes_classifier_free(modes_classifier *k)
+{
+  free(k->mirror);
+  k->mirror = NULL;
+}
+
+void modes_classify(const modes_classifier *k, const double *re, const double *im, gallop_mode *md)
+{
+  const int nq = k->s->nq;
+  double complex *phi = malloc((size_t)nq * sizeof *phi);
+  if (!phi) {
+    strcpy(md->family, "unclassified");
+    return;
+  }
+  /* CMPLX rebuilds the stored shape exactly (no I * im rounding of zeros) */
+  for (int i = 0; i < nq; i++) phi[i] = CMPLX(re[i], im ? im[i] : 0.0);
+  classify(k->s, phi, k->c, k->n, k->o, k->mirror, md);
+  free(phi);
+}
+
+void modes_normalize_shape(const gallop_system *s, double *re, double *im)
+{
+  const int nq = s->nq;
+  double complex *phi = malloc((size_t)nq * sizeof *phi);
+  if (!phi) return;   /* left unscaled: the classification is scale-free */
+  for (int i = 0; i < nq; i++) phi[i] = CMPLX(re[i], im[i]);
+  normalize_shape(s, phi);
+  for (int i = 0; i < nq; i++) {
+    re[i] = creal(phi[i]);
+    im[i] = cimag(phi[i]);
+  }
+  free(phi);
+}
+
+void modes_remove_damping(const gallop_dae *d, double *Av, double *Bv)
+{
+  const gallop_system *s = d->sys;
+  const int n = d->n, nq = s->nq;
+  for (int j = 0; j < n; j++)
+    for (sunindextype p = d->colptr[j]; p < d->colptr[j + 1]; p++) {
+      if ((int)d->rowind[p] >= nq) continue;     /* kinematic rows: no damping */
+      if (j >= nq) Av[p] = 0.0;                  /* dF/dv: damping */
+      else if (!s->is_trans[j]) Bv[p] = 0.0;     /* dF/d(theta'): rotational damping */
+    }
+}
+
+modes_method modes_resolve_method(modes_method method, int n)
+{
+  if (method == MODES_AUTO) return n > MODES_ARPACK_MIN_N ? MODES_ARNOLDI : MODES_DENSE;
+  return method;
+}
+
+const char *modes_method_name(modes_method method)
+{
+  switch (method) {
+  case MODES_DENSE: return "dense";
+  case MODES_ARNOLDI: return "arnoldi";
+  default: return "auto";
+  }
+}
+
+int modes_method_parse(const char *name)
+{
+  if (!strcmp(name, "auto")) return MODES_AUTO;
+  if (!strcmp(name, "dense")) return MODES_DENSE;
+  if (!strcmp(name, "arnoldi")) return MODES_ARNOLDI;
+  return -1;
+}
+
+/* Allocate room for nmax modes and their shapes. */
+static int alloc_modes(modes_result *res, int nmax, char *err, size_t errlen)
+{
+  const size_t nm = (size_t)(nmax > 0 ? nmax : 1);
+  res->modes = calloc(nm, sizeof *res->modes);
+  res->shape_re = malloc(nm * res->nq * sizeof *res->shape_re);
+  res->shape_im = malloc(nm * res->nq * sizeof *res->shape_im);
+  if (!res->modes || !res->shape_re || !res->shape_im) {
+    snprintf(err, errlen, "modes: out of memory");
+    return -1;
+  }
+  return 0;
+}
+
+/* The Jacobians at the static state q, without damping if undamped. */
+static int assemble_pencil(gallop_dae *d, const double *q, double W, int undamped, double *Av,
+                           double *Bv, char *err, size_t errlen)
+{
+  double *y = calloc((size_t)d->n, sizeof *y);
+  if (!y) { snprintf(err, errlen, "modes: out of memory (n = %d)", d->n); return -1; }
+  dae_state_from_static(d, q, y);
+  const int rc = dae_jacobians(d, y, NULL, W, NULL, Av, Bv);
+  free(y);
+  if (rc) {
+    snprintf(err, errlen, "modes: the assembly failed at W = %g m/s (system_forces code %d)", W, rc);
+    return rc;
+  }
+  if (undamped) modes_remove_damping(d, Av, Bv);
+  return 0;
+}
+
+/* Every finite eigenvalue of the pencil with dggev: the modes and their
+ * normalized shapes in slot order (finish_modes classifies and sorts). */
+static int dense_modes(gallop_dae *d, const double *q, double W, int undamped, modes_result *res,
+                       char *err, size_t errlen)
 {
   gallop_system *s = d->sys;
   const int n = d->n, nq = s->nq;
-  memset(res, 0, sizeof *res);
-  res->nq = nq;
-  double *y = calloc((size_t)n, sizeof *y);
   double *Av = malloc((size_t)d->nnz * sizeof *Av), *Bv = malloc((size_t)d->nnz * sizeof *Bv);
   double *A = calloc((size_t)n * n, sizeof *A), *B = calloc((size_t)n * n, sizeof *B);
   double *VR = malloc((size_t)n * n * sizeof *VR);
   double *ar = malloc(3 * (size_t)n * sizeof *ar), *ai = ar + n, *be = ar + 2 * n;
-  int *mirror = malloc((size_t)s->model->nnodes * sizeof *mirror);
   double complex *phi = malloc((size_t)nq * sizeof *phi);
   double *work = NULL;
   int rc = 0;
-  if (!y || !Av || !Bv || !A || !B || !VR || !ar || !mirror || !phi) {
+  res->method = MODES_DENSE;
+  res->radius = INFINITY;
+  if (!Av || !Bv || !A || !B || !VR || !ar || !phi) {
     snprintf(err, errlen, "modes: out of memory (n = %d)", n);
     rc = -1;
     goto done;
   }
-  dae_state_from_static(d, q, y);
-  rc = dae_jacobians(d, y, NULL, W, NULL, Av, Bv);
-  if (rc) {
-    snprintf(err, errlen, "modes: the assembly failed at W = %g m/s (system_forces code %d)", W, rc);
-    goto done;
-  }
+  rc = assemble_pencil(d, q, W, undamped, Av, Bv, err, errlen);
+  if (rc) goto done;
   /* dense, column-major: A and -B */
   for (int j = 0; j < n; j++)
     for (sunindextype p = d->colptr[j]; p < d->colptr[j + 1]; p++) {
       const int i = (int)d->rowind[p];
-      double a = Av[p], b = Bv[p];
-      if (undamped && i < nq) {
-        if (j >= nq) a = 0.0;                 /* dF/dv: damping */
-        else if (!s->is_trans[j]) b = 0.0;    /* dF/d(theta'): rotational damping */
-      }
-      A[i + (size_t)n * j] = a;
-      B[i + (size_t)n * j] = -b;
+      A[i + (size_t)n * j] = Av[p];
+      B[i + (size_t)n * j] = -Bv[p];
     }
   int lwork = -1, info = 0, one = 1;
   double wq;
@@ -240,18 +346,9 @@ int modes_compute(gallop_dae *d, const double *q, double W, int undamped,
     rc = -2;
     goto done;
   }
-  res->modes = calloc((size_t)n, sizeof *res->modes);
-  res->shape_re = malloc((size_t)n * nq * sizeof *res->shape_re);
-  res->shape_im = malloc((size_t)n * nq * sizeof *res->shape_im);
-  if (!res->modes || !res->shape_re || !res->shape_im) {
-    snprintf(err, errlen, "modes: out of memory");
-    rc = -1;
-    goto done;
-  }
-  double c[3], nv[3], o[3];
-  mode_frame(s, q, c, nv, o);
-  mirror_map(s->model, mirror);
-  /* keep the shapes in a temporary order, then sort modes with an index */
+  rc = alloc_modes(res, n, err, errlen);
+  if (rc) goto done;
+  /* keep the shapes in a temporary order; finish_modes sorts them */
   int nm = 0;
   for (int j = 0; j < n; j++) {
     const double absa = hypot(ar[j], ai[j]);
@@ -273,7 +370,6 @@ int modes_compute(gallop_dae *d, const double *q, double W, int undamped,
         mt->zeta = 1.0;
         strcpy(mt->family, "non-oscillatory");
         normalize_shape(s, phi);
-        classify(s, q, phi, c, nv, o, mirror, mt);
         store_shape(res, nm, phi);
         nm++;
       }
@@ -298,38 +394,103 @@ int modes_compute(gallop_dae *d, const double *q, double W, int undamped,
     const double mag = hypot(md->sigma, md->omega);
     md->zeta = mag > 0 ? -md->sigma / mag : 0.0;
     normalize_shape(s, phi);
-    classify(s, q, phi, c, nv, o, mirror, md);
     store_shape(res, nm, phi);
     nm++;
   }
   res->nmodes = nm;
+done:
+  free(Av); free(Bv); free(A); free(B); free(VR); free(ar); free(phi); free(work);
+  return rc;
+}
+
+/* The MODES_ARNOLDI_NEV eigenvalues nearest 0 (modes_arpack.h), with their
+ * shapes (already normalized there), in slot order. */
+static int arnoldi_modes(gallop_dae *d, const double *q, double W, int undamped, modes_result *res,
+                         char *err, size_t errlen)
+{
+  const int nq = res->nq;
+  /* ARPACK needs nev + 2 <= ncv <= n: a small model gets fewer */
+  const int nev = MODES_ARNOLDI_NEV < d->n - 2 ? MODES_ARNOLDI_NEV : d->n - 2;
+  arpack_result ar;
+  res->method = MODES_ARNOLDI;
+  int rc = modes_arpack_solve(d, q, W, undamped, nev, 0, 0.0, 0.0, &ar, err, errlen);
+  if (rc) return rc;
+  res->info = ar.info;
+  res->ninfinite = ar.ninfinite;
+  rc = alloc_modes(res, ar.neig, err, errlen);
+  for (int k = 0; rc == 0 && k < ar.neig; k++) {
+    const arpack_eig *e = &ar.eig[k];
+    gallop_mode *md = &res->modes[k];
+    md->sigma = e->sigma;
+    md->omega = e->omega;
+    md->freq_hz = e->freq_hz;
+    md->oscillatory = e->oscillatory;
+    const double mag = hypot(md->sigma, md->omega);
+    md->zeta = mag > 0 ? -md->sigma / mag : 0.0;
+    md->number = k;
+    memcpy(res->shape_re + (size_t)k * nq, ar.shape_re + (size_t)k * nq, (size_t)nq * sizeof *res->shape_re);
+    memcpy(res->shape_im + (size_t)k * nq, ar.shape_im + (size_t)k * nq, (size_t)nq * sizeof *res->shape_im);
+    /* sorted by distance from the shift 0: the last is the farthest */
+    res->radius = hypot(e->sigma, e->omega);
+  }
+  if (rc == 0) res->nmodes = ar.neig;
+  arpack_result_free(&ar);
+  return rc;
+}
+
+/* Classify the modes in slot order, sort them (modes.h order) with their
+ * shapes, and number them within their families: the same for both
+ * solvers. */
+static int finish_modes(const gallop_system *s, const double *q, modes_result *res, char *err,
+                        size_t errlen)
+{
+  const int nq = res->nq, nm = res->nmodes;
+  modes_classifier k;
+  if (modes_classifier_init(&k, s, q)) { snprintf(err, errlen, "modes: out of memory"); return -1; }
+  for (int j = 0; j < nm; j++)
+    modes_classify(&k, res->shape_re + (size_t)j * nq, res->shape_im + (size_t)j * nq, &res->modes[j]);
+  modes_classifier_free(&k);
   qsort(res->modes, (size_t)nm, sizeof *res->modes, cmp_modes);
   /* reorder the shapes to the sorted order */
-  {
-    double *sr2 = malloc((size_t)(nm ? nm : 1) * nq * sizeof *sr2);
-    double *si2 = malloc((size_t)(nm ? nm : 1) * nq * sizeof *si2);
-    if (!sr2 || !si2) { free(sr2); free(si2); snprintf(err, errlen, "modes: out of memory"); rc = -1; goto done; }
-    for (int k = 0; k < nm; k++) {
-      const int src = res->modes[k].number;
-      memcpy(sr2 + (size_t)k * nq, res->shape_re + (size_t)src * nq, (size_t)nq * sizeof *sr2);
-      memcpy(si2 + (size_t)k * nq, res->shape_im + (size_t)src * nq, (size_t)nq * sizeof *si2);
-    }
-    free(res->shape_re); free(res->shape_im);
-    res->shape_re = sr2; res->shape_im = si2;
+  double *sr2 = malloc((size_t)(nm ? nm : 1) * nq * sizeof *sr2);
+  double *si2 = malloc((size_t)(nm ? nm : 1) * nq * sizeof *si2);
+  if (!sr2 || !si2) { free(sr2); free(si2); snprintf(err, errlen, "modes: out of memory"); return -1; }
+  for (int j = 0; j < nm; j++) {
+    const int src = res->modes[j].number;
+    memcpy(sr2 + (size_t)j * nq, res->shape_re + (size_t)src * nq, (size_t)nq * sizeof *sr2);
+    memcpy(si2 + (size_t)j * nq, res->shape_im + (size_t)src * nq, (size_t)nq * sizeof *si2);
   }
+  free(res->shape_re); free(res->shape_im);
+  res->shape_re = sr2; res->shape_im = si2;
   /* number within each family by frequency (the sorted order) */
-  for (int k = 0; k < nm; k++) {
-    gallop_mode *md = &res->modes[k];
+  for (int j = 0; j < nm; j++) {
+    gallop_mode *md = &res->modes[j];
     int cnt = 1;
-    for (int l = 0; l < k; l++) cnt += !strcmp(res->modes[l].family, md->family);
+    for (int l = 0; l < j; l++) cnt += !strcmp(res->modes[l].family, md->family);
     md->number = cnt;
     snprintf(md->name, sizeof md->name, "%s-%d", md->family, cnt);
     res->noscillatory += md->oscillatory && !md->spurious;
   }
-done:
-  free(y); free(Av); free(Bv); free(A); free(B); free(VR); free(ar); free(mirror); free(phi); free(work);
+  return 0;
+}
+
+int modes_compute_with(gallop_dae *d, const double *q, double W, int undamped,
+                       modes_method method, modes_result *res, char *err, size_t errlen)
+{
+  memset(res, 0, sizeof *res);
+  res->nq = d->sys->nq;
+  int rc = modes_resolve_method(method, d->n) == MODES_ARNOLDI
+               ? arnoldi_modes(d, q, W, undamped, res, err, errlen)
+               : dense_modes(d, q, W, undamped, res, err, errlen);
+  if (rc == 0) rc = finish_modes(d->sys, q, res, err, errlen);
   if (rc) modes_result_free(res);
   return rc;
+}
+
+int modes_compute(gallop_dae *d, const double *q, double W, int undamped,
+                  modes_result *res, char *err, size_t errlen)
+{
+  return modes_compute_with(d, q, W, undamped, MODES_AUTO, res, err, errlen);
 }
 
 void modes_result_free(modes_result *r)
@@ -344,6 +505,24 @@ const gallop_mode *modes_find(const modes_result *r, const char *name)
 {
   for (int k = 0; k < r->nmodes; k++)
     if (!strcmp(r->modes[k].name, name)) return &r->modes[k];
+  return NULL;
+}
+
+const gallop_mode *modes_find_named(const modes_result *r, const char *name, char *err, size_t errlen)
+{
+  const gallop_mode *md = modes_find(r, name);
+  if (md || !errlen) return md;
+  size_t used = (size_t)snprintf(err, errlen, "no mode '%s' (lowest:", name);
+  for (int j = 0; j < r->nmodes && j < 8 && used < errlen; j++)
+    used += (size_t)snprintf(err + used, errlen - used, " %s", r->modes[j].name);
+  double fmax = 0.0;
+  for (int j = 0; j < r->noscillatory; j++) fmax = fmax > r->modes[j].freq_hz ? fmax : r->modes[j].freq_hz;
+  if (used < errlen && r->method == MODES_ARNOLDI)
+    used += (size_t)snprintf(err + used, errlen - used,
+                             "; the Arnoldi eigensolver keeps only the %d eigenvalues nearest 0, here up to "
+                             "%.4g Hz and |s| = %.4g 1/s; the dense eigensolver has them all",
+                             MODES_ARNOLDI_NEV, fmax, r->radius);
+  if (used < errlen) snprintf(err + used, errlen - used, ")");
   return NULL;
 }
 

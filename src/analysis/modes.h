@@ -33,6 +33,14 @@
  * the damping), named `massless-rotation`, marked spurious and left out of
  * the growth rate of modes_least_stable.
  * Numbering within each family is by increasing frequency ("out-of-plane-1").
+ *
+ * Two eigensolvers fill the same modes_result (docs/stability.md, section 1):
+ * MODES_DENSE, dggev on the whole pencil (every finite eigenvalue, O(n^3));
+ * MODES_ARNOLDI, shift-invert Arnoldi (modes_arpack.h) for the
+ * MODES_ARNOLDI_NEV eigenvalues nearest s = 0, i.e. the lowest modes (the
+ * ones galloping and the Rayleigh fit need), in about O(n).  The shapes of
+ * both are normalized and classified by the same code below.  MODES_AUTO
+ * takes Arnoldi when the DAE size n exceeds MODES_ARPACK_MIN_N.
  */
 #ifndef GALLOP_MODES_H
 #define GALLOP_MODES_H
@@ -41,6 +49,19 @@
 
 #define MODES_S_MAX 1e7   /* |s| (1/s) beyond which an eigenvalue counts as infinite */
 #define MODES_OSC_TOL 1e-8 /* a pair with |Im s| <= this * |s| is two real eigenvalues */
+
+/* Arnoldi set: eigenvalues (a complex pair counts twice) nearest the real
+ * shift 0, i.e. about 15 modes: for S1 (267 m) everything up to ~1.8 Hz
+ * whatever the mesh, which holds out-of-plane-1 and
+ * in-plane-antisymmetric-1 (the Rayleigh fit) and the least stable mode at
+ * every wind speed (docs/stability.md, section 1a). */
+#define MODES_ARNOLDI_NEV 30
+
+typedef enum {
+  MODES_AUTO = 0,      /* MODES_ARNOLDI when n > MODES_ARPACK_MIN_N, else dense */
+  MODES_DENSE,         /* LAPACK dggev: every finite eigenvalue                */
+  MODES_ARNOLDI        /* ARPACK shift-invert: the lowest MODES_ARNOLDI_NEV    */
+} modes_method;
 
 typedef struct {
   double sigma;        /* growth rate Re(s), 1/s                               */
@@ -66,8 +87,15 @@ typedef struct {
   gallop_mode *modes;
   double *shape_re, *shape_im;  /* nmodes * nq: q part of the eigenvectors,
                                    largest translation scaled to 1 (real)      */
-  int ninfinite;       /* eigenvalues filtered as infinite                     */
-  int info;            /* dggev's INFO                                         */
+  int ninfinite;       /* dense: eigenvalues filtered as infinite; Arnoldi:
+                          Ritz values beyond MODES_S_MAX (normally 0; the
+                          infinite eigenvalues are not computed)               */
+  int info;            /* dggev's INFO, or dnaupd's info (1: maximum restarts,
+                          the converged Ritz values kept)                      */
+  modes_method method; /* the solver used: MODES_DENSE or MODES_ARNOLDI        */
+  double radius;       /* every eigenvalue with |s| < radius is in the set:
+                          INFINITY for dense, the largest |s| kept for Arnoldi
+                          (the nearest ones, when ARPACK converged: info 0)   */
 } modes_result;
 
 /* Modes of the equilibrium q (nq, static: v = 0) at wind speed W.  With
@@ -77,10 +105,58 @@ typedef struct {
 int modes_compute(gallop_dae *d, const double *q, double W, int undamped,
                   modes_result *res, char *err, size_t errlen);
 
+/* The same with a choice of eigensolver; modes_compute is MODES_AUTO.  The
+ * dense result holds every finite eigenvalue; the Arnoldi one only the
+ * MODES_ARNOLDI_NEV nearest 0 (res->radius), so a mode named by a caller
+ * may be missing (modes_find_named says so). */
+int modes_compute_with(gallop_dae *d, const double *q, double W, int undamped,
+                       modes_method method, modes_result *res, char *err, size_t errlen);
+
+/* The solver MODES_AUTO (or an explicit choice) means for a DAE of size n. */
+modes_method modes_resolve_method(modes_method method, int n);
+
+/* "dense" / "arnoldi" / "auto", and back (-1 for an unknown name). */
+const char *modes_method_name(modes_method method);
+int modes_method_parse(const char *name);
+
+/* Zero the damping entries of the Jacobians A = dR/dy, B = dR/dy' (nnz
+ * values on d's pattern) in place: dF/dv and the rotational dF/d(theta'),
+ * leaving the pencil of K and M alone (the undamped = 1 pencil). */
+void modes_remove_damping(const gallop_dae *d, double *Av, double *Bv);
+
+/* The shape rule of this header, prepared for one state q: the frame
+ * (c, n, o) at q and the mirror map of the reference geometry (computed once
+ * per result, O(nnodes^2)).  Both eigensolvers classify with it. */
+typedef struct {
+  const gallop_system *s;
+  double c[3], n[3], o[3];
+  int *mirror;         /* nnodes: the node mirrored about midspan, or -1       */
+} modes_classifier;
+
+/* 0, or -1 out of memory.  The shapes classified must be of the state whose
+ * assembly was last done on s (s->Tnode). */
+int modes_classifier_init(modes_classifier *k, const gallop_system *s, const double *q);
+void modes_classifier_free(modes_classifier *k);
+
+/* family, spurious, frac_out, frac_in, frac_tor and symmetry of md from the
+ * shape re + i im (nq entries each; im NULL for a real shape), given
+ * md->oscillatory. */
+void modes_classify(const modes_classifier *k, const double *re, const double *im, gallop_mode *md);
+
+/* Scale the shape re + i im (nq entries each) so that its largest
+ * translation (else its largest component) becomes 1: the normalization of
+ * every modes_result shape. */
+void modes_normalize_shape(const gallop_system *s, double *re, double *im);
+
 void modes_result_free(modes_result *r);
 
 /* The mode named NAME ("in-plane-antisymmetric-1"), or NULL. */
 const gallop_mode *modes_find(const modes_result *r, const char *name);
+
+/* modes_find, or NULL with a message in err naming the lowest modes there
+ * are and, for an Arnoldi set, how far it reaches (the mode may exist above
+ * it: the dense solver has them all). */
+const gallop_mode *modes_find_named(const modes_result *r, const char *name, char *err, size_t errlen);
 
 /* The real motion of mode k at t = 0, scaled by amp: dq = amp Re(phi) and
  * qd = amp Re(s phi) (nq entries each), i.e. a start on that mode alone. */

@@ -26,69 +26,142 @@ extern void dneupd_(const int *rvec, const char *howmny, int *select, double *dr
                     const int *ldv, int *iparam, int *ipntr, double *workd, double *workl,
                     const int *lworkl, int *info, size_t lhowmny, size_t lbmat, size_t lwhich);
 
-static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
-/* E_t > E_c + E_n + E_o for the shape with real and imaginary parts
- * (xr, xi) of the q part (modes.h rule; c, n, o orthonormal, so the sum of
- * the three translational measures is sum_i m_i |u_i|^2). */
-static int torsion_dominated(const gallop_system *s, const double *q, const double *xr,
-                             const double *xi)
+/* out = OP x = (A - sigma M)^-1 M x, with M x = -B x on the CSC pattern;
+ * 0, or the KLU status on failure. */
+static int apply_op(int n, const int *Ap, const int *Ai, const double *Bv, klu_symbolic *Sym,
+                    klu_numeric *Num, klu_common *Common, const double *x, double *out)
 {
-  const gallop_model *m = s->model;
-  const int N = m->nnodes;
-  double x0[3], xN[3], R[9], c[3];
-  system_node_state(s, q, 0, x0, R);
-  system_node_state(s, q, N - 1, xN, R);
-  for (int k = 0; k < 3; k++) c[k] = xN[k] - x0[k];
-  const double L = sqrt(dot3(c, c));
-  if (L > 0) for (int k = 0; k < 3; k++) c[k] /= L;
-  double Etr = 0.0, Et = 0.0;
-  for (int i = 0; i < N; i++) {
-    const double mi = s->node_mass[i];
-    const double Ji = m->rotary_inertia > 0 ? m->rotary_inertia * s->trib[i]
-                                            : (m->has_aero ? mi * 0.125 * m->D * m->D : 0.0);
-    double wr[3] = { 0, 0, 0 }, wi[3] = { 0, 0, 0 };
-    for (int k = 0; k < 3; k++) {
-      const int e = s->eq[6 * i + k], r = s->eq[6 * i + 3 + k];
-      if (e >= 0) Etr += mi * (xr[e] * xr[e] + (xi ? xi[e] * xi[e] : 0.0));
-      if (r >= 0) { wr[k] = xr[r]; wi[k] = xi ? xi[r] : 0.0; }
-    }
-    const double *T = s->Tnode + 9 * i;
-    double tr = 0.0, ti = 0.0;
-    for (int a = 0; a < 3; a++)
-      for (int b = 0; b < 3; b++) {
-        tr += c[a] * T[3 * a + b] * wr[b];
-        ti += c[a] * T[3 * a + b] * wi[b];
-      }
-    Et += Ji * (tr * tr + ti * ti);
+  memset(out, 0, (size_t)n * sizeof *out);
+  for (int j = 0; j < n; j++) {
+    const double xj = x[j];
+    if (xj == 0.0) continue;
+    for (int p = Ap[j]; p < Ap[j + 1]; p++) out[Ai[p]] -= Bv[p] * xj;
   }
-  return Et > Etr;
+  return klu_solve(Sym, Num, n, 1, out, Common) ? 0 : (Common->status ? Common->status : -1);
 }
 
+/* A fixed pseudo-random vector in [-0.5, 0.5): no symmetry of the model
+ * makes it orthogonal to a family of modes (a constant vector would miss
+ * the antisymmetric ones). */
+static void start_vector(int n, double *x)
+{
+  unsigned long long st = 0x9e3779b97f4a7c15ULL;
+  for (int i = 0; i < n; i++) {
+    st = st * 6364136223846793005ULL + 1442695040888963407ULL;
+    x[i] = (double)(st >> 11) / 9007199254740992.0 - 0.5;
+  }
+}
 
-/* Sort by increasing distance from the shift (insertion sort: a few tens). */
-static void sort_by_distance(arpack_eig *e, int n, double shift)
+/* Sort eigenvalues and their slots by increasing distance from the shift
+ * (insertion sort: a few tens). */
+static void sort_by_distance(arpack_eig *e, int *slot, int n, double shift)
 {
   for (int i = 1; i < n; i++) {
     const arpack_eig key = e[i];
+    const int ks = slot[i];
     const double dk = hypot(key.sigma - shift, key.omega);
     int j = i - 1;
     while (j >= 0 && hypot(e[j].sigma - shift, e[j].omega) > dk) {
       e[j + 1] = e[j];
+      slot[j + 1] = slot[j];
       j--;
     }
     e[j + 1] = key;
+    slot[j + 1] = ks;
   }
+}
+
+/* Keep eigenvalue (sr, si) with the shape xr + i sgn xi (q part; xi NULL
+ * for a real one) in slot res->neig: normalized, and marked spurious by
+ * modes.c's classifier. */
+static void keep_eig(arpack_result *res, const modes_classifier *k, double sr, double si, int oscillatory,
+                     const double *xr, const double *xi, double sgn)
+{
+  const int nq = res->nq, ne = res->neig;
+  arpack_eig *e = &res->eig[ne];
+  double *re = res->shape_re + (size_t)ne * nq, *im = res->shape_im + (size_t)ne * nq;
+  for (int i = 0; i < nq; i++) {
+    re[i] = xr[i];
+    im[i] = xi ? sgn * xi[i] : 0.0;
+  }
+  modes_normalize_shape(k->s, re, im);
+  e->sigma = sr;
+  e->omega = oscillatory ? fabs(si) : 0.0;
+  e->freq_hz = e->omega / (2.0 * M_PI);
+  e->oscillatory = oscillatory;
+  gallop_mode md;
+  memset(&md, 0, sizeof md);
+  md.oscillatory = oscillatory;
+  modes_classify(k, re, im, &md);
+  e->spurious = md.spurious;
+  res->neig++;
+}
+
+/* Turn dneupd's Ritz pairs (nu = dr + i di; a complex pair is two
+ * consecutive columns of Z, real and imaginary part, for the eigenvalue
+ * with di > 0) into eigenvalues s = sigma0 + 1/nu with normalized shapes,
+ * sorted by distance from the shift. */
+static int collect(arpack_result *res, const gallop_system *s, const double *q, int nev, double sigma0,
+                   const double *dr, const double *di, const double *Z, char *err, size_t errlen)
+{
+  const int n = res->n, nq = res->nq, nconv = res->nconv, cap = nconv > 0 ? nconv : 1;
+  modes_classifier k;
+  res->eig = calloc((size_t)cap, sizeof *res->eig);
+  res->shape_re = malloc((size_t)cap * nq * sizeof *res->shape_re);
+  res->shape_im = malloc((size_t)cap * nq * sizeof *res->shape_im);
+  int *slot = malloc((size_t)cap * sizeof *slot);
+  double *sre = malloc((size_t)cap * nq * sizeof *sre), *sim = malloc((size_t)cap * nq * sizeof *sim);
+  if (!res->eig || !res->shape_re || !res->shape_im || !slot || !sre || !sim ||
+      modes_classifier_init(&k, s, q)) {
+    free(slot); free(sre); free(sim);
+    snprintf(err, errlen, "modes_arpack: out of memory");
+    return -1;
+  }
+  for (int j = 0; j < nconv && j <= nev; j++) {
+    const double nr = dr[j], ni = di[j], m2 = nr * nr + ni * ni;
+    const int pair = ni != 0.0;
+    if (pair && !(j + 1 < nconv && j + 1 <= nev)) break;   /* half a pair: its conjugate is missing */
+    if (!(m2 > 0)) continue;                                /* nu = 0: an infinite eigenvalue */
+    const double sr = sigma0 + nr / m2, si = -ni / m2;
+    const double *xr = Z + (size_t)n * j, *xi = pair ? Z + (size_t)n * (j + 1) : NULL;
+    if (hypot(sr, si) > MODES_S_MAX) res->ninfinite += 1 + pair;
+    else if (pair && fabs(si) > MODES_OSC_TOL * hypot(sr, si))
+      keep_eig(res, &k, sr, si, 1, xr, xi, si < 0 ? -1.0 : 1.0);   /* the conjugate for Im s > 0 */
+    else if (pair) {   /* a rounding-split real pair (modes.h): two real eigenvalues, as dggev's */
+      keep_eig(res, &k, sr, 0.0, 0, xr, NULL, 1.0);
+      keep_eig(res, &k, sr, 0.0, 0, xi, NULL, 1.0);
+    } else
+      keep_eig(res, &k, sr, 0.0, 0, xr, NULL, 1.0);
+    j += pair;
+  }
+  modes_classifier_free(&k);
+  for (int l = 0; l < res->neig; l++) slot[l] = l;
+  sort_by_distance(res->eig, slot, res->neig, sigma0);
+  for (int l = 0; l < res->neig; l++) {
+    memcpy(sre + (size_t)l * nq, res->shape_re + (size_t)slot[l] * nq, (size_t)nq * sizeof *sre);
+    memcpy(sim + (size_t)l * nq, res->shape_im + (size_t)slot[l] * nq, (size_t)nq * sizeof *sim);
+  }
+  free(res->shape_re); free(res->shape_im); free(slot);
+  res->shape_re = sre;
+  res->shape_im = sim;
+  return 0;
 }
 
 int modes_arpack_compute(gallop_dae *d, const double *q, double W, int nev, int ncv,
                          double sigma0, double tol, arpack_result *res, char *err, size_t errlen)
+{
+  return modes_arpack_solve(d, q, W, 0, nev, ncv, sigma0, tol, res, err, errlen);
+}
+
+int modes_arpack_solve(gallop_dae *d, const double *q, double W, int undamped, int nev, int ncv,
+                       double sigma0, double tol, arpack_result *res, char *err, size_t errlen)
 {
   gallop_system *s = d->sys;
   const int n = d->n;
   const sunindextype nnz = d->nnz;
   memset(res, 0, sizeof *res);
   res->n = n;
+  res->nq = s->nq;
   if (nev < 1 || nev > n - 2) {
     snprintf(err, errlen, "modes_arpack: nev = %d out of range (1..%d)", nev, n - 2);
     return -1;
@@ -125,6 +198,7 @@ int modes_arpack_compute(gallop_dae *d, const double *q, double W, int nev, int 
     snprintf(err, errlen, "modes_arpack: the assembly failed at W = %g m/s (system_forces code %d)", W, rc);
     goto done;
   }
+  if (undamped) modes_remove_damping(d, Av, Bv);
   /* A - sigma M = A + sigma B, on the CSC pattern (int copies for klu_) */
   for (int j = 0; j <= n; j++) Ap[j] = (int)d->colptr[j];
   for (sunindextype p = 0; p < nnz; p++) {
@@ -141,37 +215,34 @@ int modes_arpack_compute(gallop_dae *d, const double *q, double W, int nev, int 
     goto done;
   }
 
-  int ido = 0, info = 0, iparam[11] = { 0 }, ipntr[14] = { 0 };
+  int ido = 0, info = 1, iparam[11] = { 0 }, ipntr[14] = { 0 };
   iparam[0] = 1;               /* exact shifts */
   iparam[2] = 1000;            /* maximum restarts */
   iparam[6] = 1;               /* mode 1 on OP = (A - sigma M)^-1 M */
-  for (;;) {
+  start_vector(n, workd);      /* info = 1: resid is the start, OP of it */
+  int kst = apply_op(n, Ap, Ai, Bv, Sym, Num, &Common, workd, resid);
+  for (; kst == 0;) {
     dnaupd_(&ido, "I", &n, "LM", &nev, &tol, resid, &ncv, V, &n, iparam, ipntr, workd, workl, &lworkl,
             &info, 1, 2);
     if (ido != -1 && ido != 1) break;
-    const double *x = workd + ipntr[0] - 1;
-    double *out = workd + ipntr[1] - 1;
-    /* out = M x = -B x */
-    memset(out, 0, (size_t)n * sizeof *out);
-    for (int j = 0; j < n; j++) {
-      const double xj = x[j];
-      if (xj == 0.0) continue;
-      for (int p = Ap[j]; p < Ap[j + 1]; p++) out[Ai[p]] -= Bv[p] * xj;
-    }
-    if (!klu_solve(Sym, Num, n, 1, out, &Common)) {
-      snprintf(err, errlen, "modes_arpack: klu_solve failed (status %d)", Common.status);
-      rc = -3;
-      goto done;
-    }
+    kst = apply_op(n, Ap, Ai, Bv, Sym, Num, &Common, workd + ipntr[0] - 1, workd + ipntr[1] - 1);
+  }
+  if (kst) {
+    snprintf(err, errlen, "modes_arpack: klu_solve failed (status %d)", kst);
+    rc = -3;
+    goto done;
   }
   res->iterations = iparam[2];
   res->nops = iparam[8];
+  res->info = info;
   if (info != 0 && info != 1) {   /* 1: maximum restarts, the converged ones kept */
-    snprintf(err, errlen, "modes_arpack: dnaupd failed at W = %g m/s (info = %d)", W, info);
+    /* -9: the Krylov space collapsed, OP nilpotent: no finite eigenvalue */
+    snprintf(err, errlen, "modes_arpack: dnaupd failed at W = %g m/s (info = %d%s)", W, info,
+             info == -9 ? ": no finite eigenvalue, a model without mass?" : "");
     rc = -4;
     goto done;
   }
-  const int rvec = 1;
+  const int rvec = 1;          /* the Ritz vectors too: the shapes */
   const double zero = 0.0;
   int ierr = 0;
   dneupd_(&rvec, "A", select, dr, di, Z, &n, &zero, &zero, workev, "I", &n, "LM", &nev, &tol, resid,
@@ -181,36 +252,8 @@ int modes_arpack_compute(gallop_dae *d, const double *q, double W, int nev, int 
     rc = -4;
     goto done;
   }
-  const int nconv = iparam[4];
-  res->nconv = nconv;
-  res->eig = calloc((size_t)(nconv > 0 ? nconv : 1), sizeof *res->eig);
-  if (!res->eig) { snprintf(err, errlen, "modes_arpack: out of memory"); rc = -1; goto done; }
-  int ne = 0;
-  for (int j = 0; j < nconv && j <= nev; j++) {
-    const double nr = dr[j], ni = di[j], m2 = nr * nr + ni * ni;
-    if (!(m2 > 0)) continue;
-    /* s = sigma0 + 1/nu */
-    const double sr = sigma0 + nr / m2, si = -ni / m2;
-    const int pair = ni != 0.0 && j + 1 <= nev;
-    if (hypot(sr, si) > MODES_S_MAX) { j += pair; continue; }
-    arpack_eig *e = &res->eig[ne];
-    const double *xr = Z + (size_t)n * j, *xi = pair ? Z + (size_t)n * (j + 1) : NULL;
-    e->sigma = sr;
-    e->omega = fabs(si);
-    e->oscillatory = pair && fabs(si) > MODES_OSC_TOL * hypot(sr, si);
-    if (!e->oscillatory) e->omega = 0.0;
-    e->freq_hz = e->omega / (2.0 * M_PI);
-    e->spurious = e->oscillatory && !(s->model->rotary_inertia > 0) && torsion_dominated(s, q, xr, xi);
-    ne++;
-    if (pair && e->oscillatory) j++;   /* the conjugate */
-    else if (pair) {                   /* a rounding-split real pair: keep both */
-      arpack_eig *e2 = &res->eig[ne++];
-      *e2 = *e;
-      j++;
-    }
-  }
-  res->neig = ne;
-  sort_by_distance(res->eig, ne, sigma0);
+  res->nconv = iparam[4];
+  rc = collect(res, s, q, nev, sigma0, dr, di, Z, err, errlen);
 done:
   if (Num) klu_free_numeric(&Num, &Common);
   if (Sym) klu_free_symbolic(&Sym, &Common);
@@ -223,8 +266,9 @@ done:
 void arpack_result_free(arpack_result *r)
 {
   if (!r) return;
-  free(r->eig);
+  free(r->eig); free(r->shape_re); free(r->shape_im);
   r->eig = NULL;
+  r->shape_re = r->shape_im = NULL;
   r->neig = 0;
 }
 

@@ -29,11 +29,18 @@
  * nev does not have to grow with N.  nev counts eigenvalues (a complex pair
  * is two).
  *
- * Each eigenvalue is classified like modes.h as far as the growth rate needs
- * it: oscillatory or real (MODES_OSC_TOL), and the massless-rotation test
- * (E_t > E_c + E_n + E_o from the q part of the eigenvector, with massless
- * rotations) that marks a mode spurious.  No family names (the shape
- * classification of modes.c is static there): compare by eigenvalue.
+ * Each eigenvalue comes with the q part of its Ritz vector (dneupd with
+ * rvec = 1), normalized like every modes_result shape (modes_normalize_shape:
+ * largest translation 1), and is marked oscillatory or real (MODES_OSC_TOL)
+ * and spurious (massless-rotation) by modes.c's own classifier
+ * (modes_classify).  The family names come with modes_compute_with(...,
+ * MODES_ARNOLDI, ...), which turns this result into a modes_result.
+ *
+ * The start vector is OP applied to a fixed pseudo-random vector (not
+ * ARPACK's generator, whose seed carries over from call to call): the same
+ * call gives the same numbers whatever was computed before it, and the
+ * start lies in the range of OP (no component along the infinite
+ * eigenvalues of the singular M).
  */
 #ifndef GALLOP_MODES_ARPACK_H
 #define GALLOP_MODES_ARPACK_H
@@ -42,12 +49,12 @@
 
 #include "../system/dae.h"
 
-/* DAE size (nq + nt) above which the sparse eigensolver should replace the
- * dense pencil (docs/performance.md: dggev 0.75 s at n = 567, 6.8 s at
- * 1143, 77 s at 2295; this solver 0.01-0.07 s).  Not used by modes.c or
- * stability.c yet (docs/performance.md, section 5, says what the switch
- * needs). */
-#define MODES_ARPACK_MIN_N 2000
+/* DAE size (nq + nt) above which MODES_AUTO (modes.h) replaces the dense
+ * pencil by this solver (docs/performance.md: dggev 0.7 s at n = 567, 6 s
+ * at 1143, 80 s at 2295; this solver 0.01-0.05 s).  Below it the dense
+ * solver's complete set costs a few seconds at most; above it an onset
+ * search (about 130 eigen-solves) would take minutes dense. */
+#define MODES_ARPACK_MIN_N 1000
 
 typedef struct {
   double sigma;        /* Re(s), 1/s                                       */
@@ -59,9 +66,14 @@ typedef struct {
 
 typedef struct {
   int n;               /* DAE size                                         */
+  int nq;              /* length of each shape                             */
   int neig;            /* eigenvalues kept (pairs once), by increasing |s - shift| */
   arpack_eig *eig;
+  double *shape_re, *shape_im;  /* neig * nq: q part of eig[k]'s eigenvector
+                                   (for Im s > 0), largest translation 1    */
   int nconv;           /* Ritz values ARPACK reported converged            */
+  int ninfinite;       /* converged Ritz values dropped beyond MODES_S_MAX */
+  int info;            /* dnaupd's info: 0, or 1 (maximum restarts)        */
   int iterations;      /* Arnoldi restarts (iparam[2])                     */
   int nops;            /* OP applications (iparam[8])                      */
 } arpack_result;
@@ -75,6 +87,11 @@ typedef struct {
  */
 int modes_arpack_compute(gallop_dae *d, const double *q, double W, int nev, int ncv,
                          double sigma0, double tol, arpack_result *res, char *err, size_t errlen);
+
+/* The same on the undamped pencil too (undamped != 0: K and M alone, as
+ * modes_compute's undamped); modes_arpack_compute is undamped = 0. */
+int modes_arpack_solve(gallop_dae *d, const double *q, double W, int undamped, int nev, int ncv,
+                       double sigma0, double tol, arpack_result *res, char *err, size_t errlen);
 
 void arpack_result_free(arpack_result *r);
 

@@ -9,10 +9,16 @@
 
 stability_ctx *stability_create(gallop_model *m, char *err, size_t errlen)
 {
+  return stability_create_with(m, MODES_AUTO, err, errlen);
+}
+
+stability_ctx *stability_create_with(gallop_model *m, modes_method eigensolver, char *err, size_t errlen)
+{
   stability_ctx *c = calloc(1, sizeof *c);
   if (!c) { snprintf(err, errlen, "stability: out of memory"); return NULL; }
   c->m = m;
   c->max_step = 0.5;
+  c->eigensolver = eigensolver;
   c->s = system_create(m, err, errlen);
   if (!c->s) { free(c); return NULL; }
   c->d = dae_create(c->s);
@@ -34,7 +40,7 @@ stability_ctx *stability_create(gallop_model *m, char *err, size_t errlen)
   }
   c->static_solves++;
   c->W = 0.0;
-  if (damping_setup(c->d, c->q, &c->fit, err, errlen)) {
+  if (damping_setup_with(c->d, c->q, c->eigensolver, &c->fit, err, errlen)) {
     stability_free(c);
     return NULL;
   }
@@ -118,7 +124,7 @@ int stability_at(stability_ctx *c, double W, stability_point *pt, modes_result *
   if (stability_move_to(c, W)) return 1;
   modes_result mr;
   char e2[512];
-  if (modes_compute(c->d, c->q, W, 0, &mr, e2, sizeof e2)) {
+  if (modes_compute_with(c->d, c->q, W, 0, c->eigensolver, &mr, e2, sizeof e2)) {
     snprintf(c->err, sizeof c->err, "stability: %s", e2);
     return 2;
   }

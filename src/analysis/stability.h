@@ -50,6 +50,8 @@ typedef struct {
   double Wprev;
   int have_prev;
   double max_step;      /* largest continuation step, m/s (default 0.5)     */
+  modes_method eigensolver; /* of the damping fit and of stability_at (modes.h;
+                           default MODES_AUTO); may be changed between calls */
   long static_solves, eigen_solves;
   int jumps;            /* accepted steps where the state jumped (a fold of
                            the natural-parameter branch): a nodal rotation
@@ -61,6 +63,10 @@ typedef struct {
 
 /* NULL on failure with the reason in err. */
 stability_ctx *stability_create(gallop_model *m, char *err, size_t errlen);
+
+/* The same with the eigensolver chosen (stability_create: MODES_AUTO), from
+ * the still-air Rayleigh fit on. */
+stability_ctx *stability_create_with(gallop_model *m, modes_method eigensolver, char *err, size_t errlen);
 void stability_free(stability_ctx *c);
 
 /* Continue the equilibrium to wind speed W.  0 on success; otherwise the

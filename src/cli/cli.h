@@ -8,6 +8,7 @@
 
 #include <stdio.h>
 
+#include "../analysis/modes.h"
 #include "../model/model.h"
 
 int cmd_check(int argc, char **argv);
@@ -29,6 +30,10 @@ FILE *cli_csv_open(const char *path, const char *header, int argc, char **argv);
 /* Parse a double / int option value or exit with a message naming it. */
 double cli_double(const char *opt, const char *val);
 int cli_int(const char *opt, const char *val);
+
+/* Parse the value of --eigensolver (auto, dense, arnoldi; modes.h) or exit
+ * with status 2 and a message. */
+modes_method cli_eigensolver(const char *val);
 
 /* Parse MODE:AMPLITUDE (e.g. out-of-plane-1:0.01) into name (len bytes)
  * and amp; 0, or 2 after a usage message naming cmd. */

@@ -45,6 +45,17 @@ FILE *cli_csv_open(const char *path, const char *header, int argc, char **argv)
   return f;
 }
 
+modes_method cli_eigensolver(const char *val)
+{
+  const int m = val ? modes_method_parse(val) : -1;
+  if (m < 0) {
+    fprintf(stderr, "gallop: option --eigensolver needs auto, dense or arnoldi%s%s%s\n", val ? " (got '" : "",
+            val ? val : "", val ? "')" : "");
+    exit(2);
+  }
+  return (modes_method)m;
+}
+
 double cli_double(const char *opt, const char *val)
 {
   char *end;

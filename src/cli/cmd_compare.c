@@ -197,13 +197,14 @@ int cmd_compare(int argc, char **argv)
       goto done;
     }
     const gallop_mode *md = NULL;
-    if (mode_name[0]) md = modes_find(&mr, mode_name);
+    char why[512] = "no oscillatory mode";
+    if (mode_name[0]) md = modes_find_named(&mr, mode_name, why, sizeof why);
     else {
       const int k = modes_least_stable(&mr);
       md = k >= 0 ? &mr.modes[k] : NULL;
     }
     if (!md) {
-      fprintf(stderr, "gallop compare: no mode '%s' at W = %g m/s\n", mode_name[0] ? mode_name : "(least stable)", W);
+      fprintf(stderr, "gallop compare: at W = %g m/s: %s\n", W, why);
       modes_result_free(&mr);
       status = 2;
       goto done;

@@ -1,7 +1,10 @@
 /*
  * cmd_modes.c -- `gallop modes MODEL [--wind W] [--count N] [--undamped]
- * --out FILE`: the modes of the linearization at the static equilibrium at
- * wind speed W (default: the model's wind.speed), lowest frequency first.
+ * [--eigensolver auto|dense|arnoldi] --out FILE`: the modes of the
+ * linearization at the static equilibrium at wind speed W (default: the
+ * model's wind.speed), lowest frequency first.  The eigensolver (modes.h)
+ * serves the Rayleigh fit too; auto is Arnoldi above MODES_ARPACK_MIN_N
+ * unknowns, whose set holds only the lowest modes.
  *   CSV: index,frequency_hz,damping_ratio,growth_rate,type
  * stdout: the Rayleigh fit and, for every reported mode, its frequency,
  * damping ratio and growth rate as `name = value unit` lines (and Irvine's
@@ -41,24 +44,27 @@ int cmd_modes(int argc, char **argv)
   const char *model_path = NULL, *out = NULL;
   double W = NAN;
   int count = 12, undamped = 0;
+  modes_method method = MODES_AUTO;
   for (int i = 2; i < argc; i++) {
     if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
     else if (!strcmp(argv[i], "--wind")) { W = cli_double("--wind", i + 1 < argc ? argv[i + 1] : NULL); i++; }
     else if (!strcmp(argv[i], "--count")) { count = cli_int("--count", i + 1 < argc ? argv[i + 1] : NULL); i++; }
     else if (!strcmp(argv[i], "--undamped")) undamped = 1;
+    else if (!strcmp(argv[i], "--eigensolver")) { method = cli_eigensolver(i + 1 < argc ? argv[i + 1] : NULL); i++; }
     else if (argv[i][0] == '-') { fprintf(stderr, "gallop modes: unknown option '%s'\n", argv[i]); return 2; }
     else if (!model_path) model_path = argv[i];
     else { fprintf(stderr, "gallop modes: unexpected argument '%s'\n", argv[i]); return 2; }
   }
   if (!model_path || !out) {
-    fprintf(stderr, "usage: gallop modes MODEL [--wind W] [--count N] [--undamped] --out FILE\n");
+    fprintf(stderr, "usage: gallop modes MODEL [--wind W] [--count N] [--undamped] "
+                    "[--eigensolver auto|dense|arnoldi] --out FILE\n");
     return 2;
   }
   gallop_model *m = cli_read_model(model_path);
   if (!m) return 1;
   if (isnan(W)) W = m->wind_speed;
   char err[1024];
-  stability_ctx *c = stability_create(m, err, sizeof err);
+  stability_ctx *c = stability_create_with(m, method, err, sizeof err);
   if (!c) { fprintf(stderr, "gallop modes: %s\n", err); model_free(m); return 1; }
   printf("model = %s\n", m->path);
   damping_print(stdout, &c->fit);
@@ -67,14 +73,19 @@ int cmd_modes(int argc, char **argv)
   if (stability_move_to(c, W)) {
     fprintf(stderr, "gallop modes: %s\n", c->err);
     status = 1;
-  } else if (modes_compute(c->d, c->q, W, undamped, &mr, err, sizeof err)) {
+  } else if (modes_compute_with(c->d, c->q, W, undamped, method, &mr, err, sizeof err)) {
     fprintf(stderr, "gallop modes: %s\n", err);
     status = 1;
   } else {
     printf("wind_speed = %.6g m/s\n", W);
     printf("pencil = %s\n", undamped ? "undamped (K, M)" : "A = dR/dy, B = dR/dy'");
     printf("dae_unknowns = %d\n", c->d->n);
-    printf("infinite_eigenvalues = %d\n", mr.ninfinite);
+    printf("eigensolver = %s\n", modes_method_name(mr.method));
+    if (mr.method == MODES_ARNOLDI)   /* a partial set: say how far it reaches */
+      printf("arnoldi_radius = %.9g 1/s (the %d eigenvalues nearest 0: every one with |s| below this; "
+             "the counts below are of this set)\n", mr.radius, MODES_ARNOLDI_NEV);
+    else
+      printf("infinite_eigenvalues = %d\n", mr.ninfinite);
     printf("oscillatory_modes = %d\n", mr.noscillatory);
     int nspur = 0;
     for (int j = 0; j < mr.nmodes; j++) nspur += mr.modes[j].spurious;

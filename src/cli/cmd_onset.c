@@ -43,6 +43,7 @@ int cmd_onset(int argc, char **argv)
   onset_options o;
   onset_options_default(&o);
   int worst = 0, gevals = 24, levals = 12;
+  modes_method method = MODES_AUTO;
   double amin = -90.0, amax = 90.0;
   for (int i = 2; i < argc; i++) {
     if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
@@ -58,12 +59,14 @@ int cmd_onset(int argc, char **argv)
     else if (!strcmp(argv[i], "--global-evals")) { gevals = cli_int("--global-evals", i + 1 < argc ? argv[i + 1] : NULL); i++; }
     else if (!strcmp(argv[i], "--local-evals")) { levals = cli_int("--local-evals", i + 1 < argc ? argv[i + 1] : NULL); i++; }
     else if (!strcmp(argv[i], "--worst-ice-angle")) worst = 1;
+    else if (!strcmp(argv[i], "--eigensolver")) { method = cli_eigensolver(i + 1 < argc ? argv[i + 1] : NULL); i++; }
     else if (argv[i][0] == '-') { fprintf(stderr, "gallop onset: unknown option '%s'\n", argv[i]); return 2; }
     else if (!model_path) model_path = argv[i];
     else { fprintf(stderr, "gallop onset: unexpected argument '%s'\n", argv[i]); return 2; }
   }
   if (!model_path) {
     fprintf(stderr, "usage: gallop onset MODEL [--wind-range A:B] [--step S] [--out FILE] [--sweep-out FILE]\n"
+                    "                         [--eigensolver auto|dense|arnoldi]\n"
                     "                         [--worst-ice-angle [--angle-range A:B] [--global-evals N] [--local-evals N]]\n");
     return 2;
   }
@@ -99,7 +102,7 @@ int cmd_onset(int argc, char **argv)
     printf("worst_onset = %.4f m/s\n", wr.W);
     if (err[0]) fprintf(stderr, "gallop onset: warning: %s\n", err);
   }
-  stability_ctx *c = stability_create(m, err, sizeof err);
+  stability_ctx *c = stability_create_with(m, method, err, sizeof err);
   if (!c) { fprintf(stderr, "gallop onset: %s\n", err); model_free(m); return 1; }
   damping_print(stdout, &c->fit);
   printf("wind_range = %g:%g m/s (sweep step %g m/s, tolerance %g m/s)\n", o.A, o.B, o.step, o.tol);

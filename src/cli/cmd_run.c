@@ -129,7 +129,8 @@ int cmd_run(int argc, char **argv)
     modes_result mr;
     if (modes_compute(c->d, c->q, W, 0, &mr, err, sizeof err) == 0) {
       const gallop_mode *md = NULL;
-      if (mode_name[0]) md = modes_find(&mr, mode_name);
+      char why[512] = "";
+      if (mode_name[0]) md = modes_find_named(&mr, mode_name, why, sizeof why);
       else {
         const int k = modes_least_stable(&mr);
         md = k >= 0 ? &mr.modes[k] : NULL;
@@ -141,8 +142,7 @@ int cmd_run(int argc, char **argv)
         pert_sigma = md->sigma;
         modes_initial_motion(&mr, k, amp, dq, qd);
       } else if (mode_name[0]) {
-        fprintf(stderr, "gallop run: no mode named '%s' at W = %g m/s (gallop modes lists them)\n",
-                mode_name, W);
+        fprintf(stderr, "gallop run: at W = %g m/s: %s (gallop modes lists them)\n", W, why);
         modes_result_free(&mr);
         status = 2;
         goto done;

@@ -14,8 +14,10 @@
 int cmd_stability(int argc, char **argv)
 {
   const char *model_path = NULL, *out = NULL, *range = NULL;
+  modes_method method = MODES_AUTO;
   for (int i = 2; i < argc; i++) {
     if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
+    else if (!strcmp(argv[i], "--eigensolver")) { method = cli_eigensolver(i + 1 < argc ? argv[i + 1] : NULL); i++; }
     else if (!strcmp(argv[i], "--wind-range") && i + 1 < argc) range = argv[++i];
     else if (argv[i][0] == '-') { fprintf(stderr, "gallop stability: unknown option '%s'\n", argv[i]); return 2; }
     else if (!model_path) model_path = argv[i];
@@ -24,7 +26,7 @@ int cmd_stability(int argc, char **argv)
   double A, B, S;
   char tail;
   if (!model_path || !out || !range) {
-    fprintf(stderr, "usage: gallop stability MODEL --wind-range A:B:STEP --out FILE\n");
+    fprintf(stderr, "usage: gallop stability MODEL --wind-range A:B:STEP [--eigensolver auto|dense|arnoldi] --out FILE\n");
     return 2;
   }
   if (sscanf(range, "%lf:%lf:%lf%c", &A, &B, &S, &tail) != 3 || !(S > 0) || B < A || A < 0) {
@@ -34,7 +36,7 @@ int cmd_stability(int argc, char **argv)
   gallop_model *m = cli_read_model(model_path);
   if (!m) return 1;
   char err[1024];
-  stability_ctx *c = stability_create(m, err, sizeof err);
+  stability_ctx *c = stability_create_with(m, method, err, sizeof err);
   if (!c) { fprintf(stderr, "gallop stability: %s\n", err); model_free(m); return 1; }
   printf("model = %s\n", m->path);
   damping_print(stdout, &c->fit);
