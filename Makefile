@@ -63,7 +63,7 @@ demo: deps
 	$(GALLOP) check models/benchmark/benchmark.cfg
 	$(GALLOP) static models/benchmark/benchmark.cfg --nodes results/benchmark_selfweight_nodes.csv
 	$(GALLOP) onset models/benchmark/S1.cfg --out results/onset_S1.csv
-	@echo "demo done: the full study (figures and tables in results/) is 'make paper', about 4 minutes"
+	@echo "demo done: the full study (figures and tables in results/) is 'make paper', about 2 minutes"
 
 $(BENCHBIN): bench/bench.c $(BUILD)/libgallop.a
 	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
