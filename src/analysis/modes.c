@@ -526,6 +526,17 @@ const gallop_mode *modes_find_named(const modes_result *r, const char *name, cha
   return NULL;
 }
 
+int modes_start_mode(const modes_result *r, const char *name, char *err, size_t errlen)
+{
+  if (name && name[0]) {
+    const gallop_mode *md = modes_find_named(r, name, err, errlen);
+    return md ? (int)(md - r->modes) : -1;
+  }
+  const int k = modes_least_stable(r);
+  if (k < 0 && errlen) snprintf(err, errlen, "no oscillatory mode");
+  return k;
+}
+
 int modes_least_stable(const modes_result *r)
 {
   int best = -1;

@@ -133,8 +133,9 @@ typedef struct {
   int *mirror;         /* nnodes: the node mirrored about midspan, or -1       */
 } modes_classifier;
 
-/* 0, or -1 out of memory.  The shapes classified must be of the state whose
- * assembly was last done on s (s->Tnode). */
+/* 0, or -1 out of memory.  The shapes classified must be of the state of the
+ * last assembly on s that asked for a Jacobian (s->Tnode; a residual-only
+ * call leaves it). */
 int modes_classifier_init(modes_classifier *k, const gallop_system *s, const double *q);
 void modes_classifier_free(modes_classifier *k);
 
@@ -157,6 +158,11 @@ const gallop_mode *modes_find(const modes_result *r, const char *name);
  * are and, for an Arnoldi set, how far it reaches (the mode may exist above
  * it: the dense solver has them all). */
 const gallop_mode *modes_find_named(const modes_result *r, const char *name, char *err, size_t errlen);
+
+/* The mode a run starts on: the one named NAME, or with NAME NULL or "" the
+ * least stable one.  Its index, or -1 with the reason in err (the named mode
+ * is missing: modes_find_named's message; or there is no oscillatory mode). */
+int modes_start_mode(const modes_result *r, const char *name, char *err, size_t errlen);
 
 /* The real motion of mode k at t = 0, scaled by amp: dq = amp Re(phi) and
  * qd = amp Re(s phi) (nq entries each), i.e. a start on that mode alone. */

@@ -196,21 +196,16 @@ int cmd_compare(int argc, char **argv)
       status = 1;
       goto done;
     }
-    const gallop_mode *md = NULL;
-    char why[512] = "no oscillatory mode";
-    if (mode_name[0]) md = modes_find_named(&mr, mode_name, why, sizeof why);
-    else {
-      const int k = modes_least_stable(&mr);
-      md = k >= 0 ? &mr.modes[k] : NULL;
-    }
-    if (!md) {
+    char why[512];
+    const int k = modes_start_mode(&mr, mode_name, why, sizeof why);
+    if (k < 0) {
       fprintf(stderr, "gallop compare: at W = %g m/s: %s\n", W, why);
       modes_result_free(&mr);
       status = 2;
       goto done;
     }
-    snprintf(mode_name, sizeof mode_name, "%s", md->name);
-    modes_initial_motion(&mr, (int)(md - mr.modes), amp, dq, qd);
+    snprintf(mode_name, sizeof mode_name, "%s", mr.modes[k].name);
+    modes_initial_motion(&mr, k, amp, dq, qd);
     modes_result_free(&mr);
   }
   dyn_stations_init(&ref.st, s, c->q);

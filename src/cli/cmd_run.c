@@ -128,30 +128,19 @@ int cmd_run(int argc, char **argv)
   if (amp != 0.0) {
     modes_result mr;
     if (modes_compute(c->d, c->q, W, 0, &mr, err, sizeof err) == 0) {
-      const gallop_mode *md = NULL;
-      char why[512] = "";
-      if (mode_name[0]) md = modes_find_named(&mr, mode_name, why, sizeof why);
-      else {
-        const int k = modes_least_stable(&mr);
-        md = k >= 0 ? &mr.modes[k] : NULL;
-      }
-      if (md) {
-        const int k = (int)(md - mr.modes);
-        snprintf(mode_name, sizeof mode_name, "%s", md->name);
-        pert_freq = md->freq_hz;
-        pert_sigma = md->sigma;
-        modes_initial_motion(&mr, k, amp, dq, qd);
-      } else if (mode_name[0]) {
-        fprintf(stderr, "gallop run: at W = %g m/s: %s (gallop modes lists them)\n", W, why);
+      char why[512];
+      const int k = modes_start_mode(&mr, mode_name, why, sizeof why);
+      if (k < 0) {
+        fprintf(stderr, "gallop run: at W = %g m/s: %s (gallop modes lists the modes)\n", W, why);
         modes_result_free(&mr);
-        status = 2;
-        goto done;
-      } else {
-        fprintf(stderr, "gallop run: no oscillatory mode found\n");
-        modes_result_free(&mr);
-        status = 1;
+        status = mode_name[0] ? 2 : 1;
         goto done;
       }
+      const gallop_mode *md = &mr.modes[k];
+      snprintf(mode_name, sizeof mode_name, "%s", md->name);
+      pert_freq = md->freq_hz;
+      pert_sigma = md->sigma;
+      modes_initial_motion(&mr, k, amp, dq, qd);
       modes_result_free(&mr);
     } else {
       fprintf(stderr, "gallop run: modes at W = %g m/s failed (%s); using the geometric shape\n", W, err);
