@@ -43,10 +43,11 @@ static void random_state(const gallop_system *s, unsigned long *seed, double tsc
   }
 }
 
-static void check_assembled_jacobian(const char *path, double W, double tscale, double rscale, int trials)
+static void check_jacobian_of(gallop_model *m, double W, double tscale, double rscale, int trials)
 {
   solved_model sm;
-  tu_solve(path, W, &sm);
+  const char *path = m->path;
+  tu_solve_model(m, W, &sm);
   double *q = malloc((size_t)sm.s->nq * sizeof *q), *qd = malloc((size_t)sm.s->nq * sizeof *qd);
   unsigned long seed = 2024;
   for (int t = 0; t < trials; t++) {
@@ -63,6 +64,26 @@ static void check_assembled_jacobian(const char *path, double W, double tscale, 
   free(q);
   free(qd);
   tu_free(&sm);
+}
+
+static void check_assembled_jacobian(const char *path, double W, double tscale, double rscale, int trials)
+{
+  check_jacobian_of(tu_read(path), W, tscale, rscale, trials);
+}
+
+/* The paper's straight-chord element (cable.element = "straight") and a
+ * graded mesh of curved elements (unequal halves in the aerodynamic
+ * elements), in wind. */
+Test(system, jacobian_matches_finite_differences_straight_elements)
+{
+  static const char *const kv[] = { "cable.element", "\"straight\"" };
+  check_jacobian_of(tu_read_variant("models/benchmark/S3.cfg", 1, kv), 12.0, 0.05, 0.3, 2);
+}
+
+Test(system, jacobian_matches_finite_differences_graded_mesh)
+{
+  static const char *const kv[] = { "cable.grading.end_length", "2.0" };
+  check_jacobian_of(tu_read_variant("models/benchmark/S1.cfg", 1, kv), 10.0, 0.05, 0.3, 2);
 }
 
 Test(system, jacobian_matches_finite_differences_benchmark_cable)
@@ -102,3 +123,4 @@ Test(system, jacobian_matches_finite_differences_in_wind)
 {
   check_assembled_jacobian("models/benchmark/S2.cfg", 12.0, 0.03, 0.3, 3);
 }
+

@@ -4,7 +4,11 @@
 #include "test_util.h"
 
 #include <criterion/criterion.h>
+#include <libconfig.h>
+#include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
 
 gallop_model *tu_read(const char *path)
 {
@@ -16,8 +20,13 @@ gallop_model *tu_read(const char *path)
 
 void tu_solve(const char *path, double W, solved_model *out)
 {
+  tu_solve_model(tu_read(path), W, out);
+}
+
+void tu_solve_model(gallop_model *m, double W, solved_model *out)
+{
   char err[512];
-  out->m = tu_read(path);
+  out->m = m;
   out->s = system_create(out->m, err, sizeof err);
   cr_assert_not_null(out->s, "system_create: %s", err);
   out->q = calloc((size_t)out->s->nq, sizeof *out->q);
@@ -25,7 +34,7 @@ void tu_solve(const char *path, double W, solved_model *out)
   static_options_default(&o);
   o.steps = out->m->static_steps;
   const int rc = static_solve(out->s, out->q, W, &o, &out->res);
-  cr_assert_eq(rc, 0, "%s at W = %g: %s", path, W, out->res.message);
+  cr_assert_eq(rc, 0, "%s at W = %g: %s", m->path, W, out->res.message);
 }
 
 void tu_free(solved_model *sm)
@@ -39,4 +48,64 @@ double tu_rand(unsigned long *state)
 {
   *state = *state * 6364136223846793005UL + 1442695040888963407UL;
   return (double)(*state >> 11) * (1.0 / 9007199254740992.0) - 0.5;
+}
+
+/* Sets "group.key" (creating the group) to a value written as in a model
+ * file: "..." a string, a number with '.', 'e' or 'E' a float, else an int. */
+static void set_value(config_t *cf, const char *dotted, const char *value)
+{
+  char buf[256];
+  snprintf(buf, sizeof buf, "%s", dotted);
+  config_setting_t *g = config_root_setting(cf);
+  char *part = buf, *dot;
+  while ((dot = strchr(part, '.'))) {
+    *dot = '\0';
+    config_setting_t *c = config_setting_get_member(g, part);
+    if (!c) c = config_setting_add(g, part, CONFIG_TYPE_GROUP);
+    cr_assert_not_null(c, "variant: cannot make group %s", part);
+    g = c;
+    part = dot + 1;
+  }
+  config_setting_remove(g, part);
+  config_setting_t *v;
+  if (value[0] == '"') {
+    v = config_setting_add(g, part, CONFIG_TYPE_STRING);
+    char str[128];
+    snprintf(str, sizeof str, "%s", value + 1);
+    str[strcspn(str, "\"")] = '\0';
+    config_setting_set_string(v, str);
+  } else if (strpbrk(value, ".eE")) {
+    v = config_setting_add(g, part, CONFIG_TYPE_FLOAT);
+    config_setting_set_float(v, atof(value));
+  } else {
+    v = config_setting_add(g, part, CONFIG_TYPE_INT);
+    config_setting_set_int(v, atoi(value));
+  }
+}
+
+gallop_model *tu_try_variant(const char *path, int n, const char *const *kv, char *err, size_t errlen)
+{
+  static int counter;
+  config_t cf;
+  config_init(&cf);
+  cr_assert(config_read_file(&cf, path), "variant: %s: %s", path, config_error_text(&cf));
+  for (int i = 0; i < n; i++) set_value(&cf, kv[2 * i], kv[2 * i + 1]);
+  /* beside the original, so that its relative paths (the aero table) hold */
+  char out[1024];
+  const char *slash = strrchr(path, '/');
+  const int dir = slash ? (int)(slash - path + 1) : 0;
+  snprintf(out, sizeof out, "%.*s.variant_%ld_%d.cfg", dir, path, (long)getpid(), counter++);
+  cr_assert(config_write_file(&cf, out), "variant: cannot write %s", out);
+  config_destroy(&cf);
+  gallop_model *m = model_read(out, err, errlen);
+  unlink(out);
+  return m;
+}
+
+gallop_model *tu_read_variant(const char *path, int n, const char *const *kv)
+{
+  char err[1024];
+  gallop_model *m = tu_try_variant(path, n, kv, err, sizeof err);
+  cr_assert_not_null(m, "model_read(variant of %s): %s", path, err);
+  return m;
 }

@@ -24,6 +24,17 @@ gallop_model *tu_read(const char *path);
 void tu_solve(const char *path, double W, solved_model *out);
 void tu_free(solved_model *sm);
 
+/* The same for a model already read (tu_free frees it). */
+void tu_solve_model(gallop_model *m, double W, solved_model *out);
+
+/* PATH with n settings changed: kv = { "cable.elements", "32",
+ * "cable.element", "\"straight\"", "cable.grading.end_length", "2.0", ... }
+ * (groups are created as needed).  Fails the test if it does not read. */
+gallop_model *tu_read_variant(const char *path, int n, const char *const *kv);
+
+/* The same, returning NULL with model_read's message when it does not read. */
+gallop_model *tu_try_variant(const char *path, int n, const char *const *kv, char *err, size_t errlen);
+
 /* A reproducible pseudo-random number in [-0.5, 0.5). */
 double tu_rand(unsigned long *state);
 

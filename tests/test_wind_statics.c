@@ -44,23 +44,26 @@ Test(wind_statics, pure_drag_swing_matches_the_rigid_tilt)
   tu_free(&sm);
 }
 
-/* psi'' = k cos(psi) */
+/* psi'' = k cos(psi) + kf sin(psi): the eccentricity torque m g e / GJ and a
+ * torsional foundation kf = k_found / GJ (0: none) whose energy per length
+ * k_found (1 - cos psi) is that of the straight element's bowing at the
+ * polygon's kinks (docs/theory.md). */
+typedef struct { double k, l; double mid; double kf; } bvp;
+
 static int twist_rhs(double t, const double y[], double f[], void *par)
 {
   (void)t;
-  const double k = *(const double *)par;
+  const bvp *b = par;
   f[0] = y[1];
-  f[1] = k * cos(y[0]);
+  f[1] = b->k * cos(y[0]) + b->kf * sin(y[0]);
   return GSL_SUCCESS;
 }
-
-typedef struct { double k, l; double mid; } bvp;
 
 /* psi(l) for the initial slope s; psi(l/2) on the side. */
 static double shoot(double s, void *par)
 {
   bvp *b = par;
-  gsl_odeiv2_system sys = { twist_rhs, NULL, 2, &b->k };
+  gsl_odeiv2_system sys = { twist_rhs, NULL, 2, b };
   gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-3, 1e-12, 1e-12);
   double t = 0.0, y[2] = { 0.0, s };
   gsl_odeiv2_driver_apply(d, &t, 0.5 * b->l, y);
@@ -70,9 +73,9 @@ static double shoot(double s, void *par)
   return y[0];
 }
 
-static double bvp_midspan_twist(double GJ, double mge, double l)
+static double bvp_midspan_twist_on_foundation(double GJ, double mge, double kfound, double l)
 {
-  bvp b = { mge / GJ, l, 0.0 };
+  bvp b = { mge / GJ, l, 0.0, kfound / GJ };
   gsl_function F = { shoot, &b };
   gsl_root_fsolver *r = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   /* psi'(0) lies between -k l/2 (linear, cos = 1) and 0 */
@@ -85,6 +88,20 @@ static double bvp_midspan_twist(double GJ, double mge, double l)
   shoot(gsl_root_fsolver_root(r), &b);
   gsl_root_fsolver_free(r);
   return b.mid;
+}
+
+static double bvp_midspan_twist(double GJ, double mge, double l)
+{
+  return bvp_midspan_twist_on_foundation(GJ, mge, 0.0, l);
+}
+
+static double twist_of_model(gallop_model *m, double W)
+{
+  solved_model sm;
+  tu_solve_model(m, W, &sm);
+  const double psi = cable_twist_deg(sm.s, sm.q, cable_midspan_node(sm.m));
+  tu_free(&sm);
+  return psi;
 }
 
 static double twist_of(const char *path, double W)
@@ -120,5 +137,27 @@ Test(wind_statics, twist_converges_with_the_mesh)
                    "W = %g: %d elements %.3f deg vs 64 elements %.3f deg", winds[w], 16 << k, psi[k], psi[2]);
     /* and it is a real twist, not a vanishing one */
     cr_expect_gt(fabs(psi[0]), 10.0);
+  }
+}
+
+/* The mechanism behind the paper's eccentricity twist: the straight-chord
+ * element's bowing at the polygon's kinks is a torsional foundation
+ * k = w^2 h^2 / (12 H) per unit length, so its still-air twist shrinks as
+ * the mesh is coarsened, following the torsion BVP on that foundation. */
+Test(wind_statics, straight_element_twist_follows_the_kink_foundation)
+{
+  static const char *const ne[3] = { "16", "32", "64" };
+  for (int k = 0; k < 3; k++) {
+    const char *const kv[] = { "cable.element", "\"straight\"", "cable.elements", ne[k] };
+    gallop_model *m = tu_read_variant("models/benchmark/S3.cfg", 2, kv);
+    const double w = m->mass * 9.81, h = m->span / m->nelem;
+    const double kf = w * w * h * h / (12.0 * m->H);
+    const double ref = bvp_midspan_twist_on_foundation(m->GJ, w * m->ice_e, kf, m->span) * 180.0 / M_PI;
+    const double free_ref = bvp_midspan_twist(m->GJ, w * m->ice_e, m->span) * 180.0 / M_PI;
+    const double psi = twist_of_model(m, 0.0);
+    printf("straight element, %s elements: still-air twist %.3f deg, BVP on k = w^2 h^2/(12 H) = %.4f N m/m: "
+           "%.3f deg (no foundation %.3f)\n", ne[k], psi, kf, ref, free_ref);
+    cr_expect_lt(fabs(psi - ref), 1.0, "%s straight elements: twist %.3f deg, foundation BVP %.3f deg",
+                 ne[k], psi, ref);
   }
 }

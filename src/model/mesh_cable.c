@@ -7,6 +7,7 @@
 #include <stdlib.h>
 
 #include "model/irvine.h"
+#include "model/mesh_grading.h"
 
 int mesh_cable_generate(gallop_model *m, int nelem, double w)
 {
@@ -19,13 +20,19 @@ int mesh_cable_generate(gallop_model *m, int nelem, double w)
   m->fixed = calloc(GALLOP_DOF_PER_NODE * (size_t)nn, sizeof *m->fixed);
   if (!m->X || !m->elem || !m->L0 || !m->fixed) return -1;
 
-  double h = m->span / nelem;
+  double *xs = malloc((size_t)nn * sizeof *xs);
+  if (!xs) return -1;
+  if (mesh_grading_x(m->span, nelem, m->grading_end, xs, &m->grading_ratio) < 0) {
+    free(xs);
+    return -2;
+  }
   for (int i = 0; i < nn; i++) {
-    double x = (i == nelem) ? m->span : i * h;
+    double x = xs[i];
     m->X[3 * i + 0] = x;
     m->X[3 * i + 1] = 0.0;
     m->X[3 * i + 2] = (i == 0 || i == nelem) ? 0.0 : catenary_z(x, m->span, w, m->H);
   }
+  free(xs);
   for (int e = 0; e < nelem; e++) {
     m->elem[2 * e] = e;
     m->elem[2 * e + 1] = e + 1;

@@ -50,6 +50,13 @@ typedef struct {
   double span, sag, H;      /* m, m, N (both sag and H filled in)      */
   int prestressed;          /* 1: reference = self-weight equilibrium  */
   int clamped;              /* 1: ends clamped, 0: pinned              */
+  double grading_end;       /* cable.grading.end_length (m in x), 0 = uniform */
+  double grading_ratio;     /* the common ratio of neighbouring element lengths, 1 = uniform */
+  int straight_elements;    /* cable.element = "straight": the paper's straight-chord
+                               element (no curved reference, lumped loads only) */
+  int consistent_loads;     /* cable.loads = "consistent": the weight's work-equivalent
+                               end moments and reference arcs that balance them
+                               (curved elements of a prestressed cable; docs/theory.md) */
 
   int static_steps;         /* static = { steps; }, default 1          */
 

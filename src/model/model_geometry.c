@@ -14,15 +14,38 @@
 #include "model/irvine.h"
 #include "model/mesh_cable.h"
 #include "model/mesh_frames.h"
+#include "model/mesh_grading.h"
 
 /* ---------------------------------------------------------------------- */
 /* The cable generator. */
+
+/* cable.grading = { end_length = ..; } (optional; m in x, shorter than the
+ * uniform spacing span/elements). */
+static int model_read_grading(mk_ctx *c, const config_setting_t *g, int nelem, gallop_model *m)
+{
+  static const char *const keys[] = { "end_length", NULL };
+  const config_setting_t *gr = config_setting_get_member(g, "grading");
+  m->grading_end = 0.0;
+  m->grading_ratio = 1.0;
+  if (!gr) return 0;
+  if (config_setting_type(gr) != CONFIG_TYPE_GROUP)
+    return mk_error(c, gr, "cable.grading", "must be a group { end_length = ..; } (got %s)",
+                    mk_type_name(gr));
+  if (mk_check_keys(c, gr, "cable.grading", keys) < 0) return -1;
+  if (mk_number(c, gr, "cable.grading", "end_length", MK_REQUIRED, MK_POSITIVE, &m->grading_end) < 0)
+    return -1;
+  if (!(m->grading_end < m->span / nelem))
+    return mk_error(c, config_setting_get_member(gr, "end_length"), "cable.grading.end_length",
+                    "must be shorter than the uniform spacing span/elements = %g m (got %g m)",
+                    m->span / nelem, m->grading_end);
+  return 0;
+}
 
 int model_read_cable(mk_ctx *c, const config_setting_t *root, gallop_model *m)
 {
   static const char *const keys[] = { "span", "sag", "horizontal_tension",
                                       "elements", "reference", "ends",
-                                      "unstretched_length", NULL };
+                                      "unstretched_length", "grading", "element", "loads", NULL };
   const config_setting_t *g = config_setting_get_member(root, "cable");
   if (config_setting_type(g) != CONFIG_TYPE_GROUP)
     return mk_error(c, g, "cable", "must be a group { span = ..; ... } (got %s)",
@@ -48,6 +71,26 @@ int model_read_cable(mk_ctx *c, const config_setting_t *root, gallop_model *m)
   else
     return mk_error(c, config_setting_get_member(g, "ends"), "cable.ends",
                     "must be \"clamped\" or \"pinned\" (got \"%s\")", ends);
+
+  const char *elem = "curved";
+  if (mk_string(c, g, "cable", "element", MK_OPTIONAL, &elem) < 0) return -1;
+  if (strcmp(elem, "curved") == 0) m->straight_elements = 0;
+  else if (strcmp(elem, "straight") == 0) m->straight_elements = 1;
+  else
+    return mk_error(c, config_setting_get_member(g, "element"), "cable.element",
+                    "must be \"curved\" or \"straight\" (got \"%s\")", elem);
+  const char *loads = "lumped";
+  if (mk_string(c, g, "cable", "loads", MK_OPTIONAL, &loads) < 0) return -1;
+  if (strcmp(loads, "lumped") == 0) m->consistent_loads = 0;
+  else if (strcmp(loads, "consistent") == 0) m->consistent_loads = 1;
+  else
+    return mk_error(c, config_setting_get_member(g, "loads"), "cable.loads",
+                    "must be \"lumped\" or \"consistent\" (got \"%s\")", loads);
+  if (m->consistent_loads && m->straight_elements)
+    return mk_error(c, config_setting_get_member(g, "loads"), "cable.loads",
+                    "\"consistent\" balances the curved element's reference arcs: the straight "
+                    "element (cable.element = \"straight\") takes lumped loads only");
+  if (model_read_grading(c, g, nelem, m) < 0) return -1;
 
   /* The generated catenary is the shape under a weight along -z. */
   const double *gv = m->gravity;
@@ -107,8 +150,13 @@ int model_read_cable(mk_ctx *c, const config_setting_t *root, gallop_model *m)
     m->prestressed = 0;
   }
 
-  if (mesh_cable_generate(m, nelem, w) < 0)
-    return mk_error(c, g, "cable", "out of memory for %d elements", nelem);
+  const int gen = mesh_cable_generate(m, nelem, w);
+  if (gen == -2)
+    return mk_error(c, config_setting_get_member(g, "grading"), "cable.grading.end_length",
+                    "too short for %d elements: neighbouring elements would differ by more "
+                    "than a factor %g (give more elements or a longer end_length)",
+                    nelem, MESH_GRADING_MAX_RATIO);
+  if (gen < 0) return mk_error(c, g, "cable", "out of memory for %d elements", nelem);
   if (su) {
     double total = 0.0;
     for (int e = 0; e < m->nelem; e++) total += m->L0[e];

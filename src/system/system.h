@@ -49,7 +49,8 @@ typedef struct {
   int *diag;                /* nq: position of each diagonal entry in the values */
 
   int *beam_slot;           /* 144 per beam element: value index, -1 if restrained */
-  beam_curvature *beam_cv;  /* per beam element: its curved reference (nodal tangents) */
+  beam_curvature *beam_cv;  /* per beam element: its curved reference (nodal tangents);
+                               NULL for the straight-chord element */
   int *aero_slot;           /* 324 per aero element                           */
 
   /* Rayleigh damping C = a M + b K0, installed by system_set_rayleigh:

@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "../core/so3.h"
+#include "loads_consistent.h"
 
 /* Sorted, unique neighbour lists (each node is its own neighbour). */
 typedef struct {
@@ -149,9 +150,18 @@ static int beam_references(const gallop_model *m, beam_curvature *cv)
     for (int i = 0; i < 3; i++) tan[3 * nd + i] = t[i] / nt;
   }
   int rc = 0;
+  /* cable.loads = "consistent": arcs that balance the consistent weight
+   * moments (loads_consistent.h) */
+  const int balanced = m->is_cable && m->prestressed && m->consistent_loads;
   for (int e = 0; e < m->nelem; e++) {
     double c[3], t[2][3];
     unit_chord(m, e, c);
+    if (balanced) {
+      loads_consistent_arc(m, e, t[0], t[1]);
+      rc |= beam_curvature_init(cv + e, m->E0 + 9 * e, m->X + 3 * m->elem[2 * e],
+                                m->X + 3 * m->elem[2 * e + 1], t[0], t[1]);
+      continue;
+    }
     for (int a = 0; a < 2; a++) {
       const int nd = m->elem[2 * e + a], nb = m->elem[2 * e + 1 - a];
       const double *tn = tan + 3 * nd, *tb = tan + 3 * nb;
@@ -250,9 +260,12 @@ gallop_system *system_create(const gallop_model *m, char *err, size_t errlen)
   s->aero_slot = malloc(324 * (size_t)(m->naero > 0 ? m->naero : 1) * sizeof *s->aero_slot);
   if (!s->beam_slot || !s->aero_slot) goto oom;
   for (int e = 0; e < m->nelem; e++) element_slots(s, m->elem + 2 * e, 2, s->beam_slot + 144 * e);
-  s->beam_cv = malloc((size_t)(m->nelem > 0 ? m->nelem : 1) * sizeof *s->beam_cv);
-  if (!s->beam_cv) goto oom;
-  if (beam_references(m, s->beam_cv)) {
+  /* the paper's straight-chord element: no curved reference (beam_cv NULL) */
+  if (!m->straight_elements) {
+    s->beam_cv = malloc((size_t)(m->nelem > 0 ? m->nelem : 1) * sizeof *s->beam_cv);
+    if (!s->beam_cv) goto oom;
+  }
+  if (s->beam_cv && beam_references(m, s->beam_cv)) {
     snprintf(err, errlen, "%s: an element's reference frame is degenerate (its section axis lies along "
              "its chord or a node's tangent)", m->path);
     system_free(s);

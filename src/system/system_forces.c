@@ -14,6 +14,7 @@
 #include "../elements/aero_element.h"
 #include "../elements/beam_corot.h"
 #include "../elements/eccentricity.h"
+#include "loads_consistent.h"
 
 /* Beyond this the rotation vector parametrization is near its singularity. */
 #define THETA_LIMIT (0.9 * M_PI)
@@ -83,7 +84,7 @@ static int assemble_beams(gallop_system *s, double *r, double *K)
   double f[12], Ke[144];
   for (int e = 0; e < m->nelem; e++) {
     const int *nd = m->elem + 2 * e;
-    bad += beam_corot_eval_curved(&sec, m->L0[e], m->E0 + 9 * e, s->beam_cv + e, s->xnode + 3 * nd[0],
+    bad += beam_corot_eval_curved(&sec, m->L0[e], m->E0 + 9 * e, s->beam_cv ? s->beam_cv + e : NULL, s->xnode + 3 * nd[0],
                                   s->xnode + 3 * nd[1], s->Rnode + 9 * nd[0], s->Rnode + 9 * nd[1], f,
                                   K ? Ke : NULL, NULL) != 0;
     scatter_vector(s, nd, 2, f, 1.0, r);
@@ -210,6 +211,7 @@ int system_forces(gallop_system *s, const double *q, const double *qd,
   const int bad = assemble_beams(s, r, K);
   if (m->has_aero) assemble_aero(s, p.W, r, K, C, FW);
   assemble_dead_loads(s, p.lambda, r);
+  if (s->beam_cv && m->consistent_loads) loads_consistent_gravity(s, p.lambda, r);
   assemble_eccentricity(s, p.lambda, r, K);
   assemble_damping(s, qd, r, C);
   return bad ? 1 : 0;

@@ -65,7 +65,7 @@ void system_axial_forces(gallop_system *s, const double *q, double *N)
     beam_corot_local loc;
     system_node_state(s, q, a, xa, Ra);
     system_node_state(s, q, b, xb, Rb);
-    beam_corot_eval_curved(&sec, m->L0[e], m->E0 + 9 * e, s->beam_cv + e, xa, xb, Ra, Rb, f, NULL, &loc);
+    beam_corot_eval_curved(&sec, m->L0[e], m->E0 + 9 * e, s->beam_cv ? s->beam_cv + e : NULL, xa, xb, Ra, Rb, f, NULL, &loc);
     N[e] = loc.N;
   }
 }
