@@ -1,6 +1,7 @@
 # Figure 2 of the paper: midspan swing and aerodynamic twist against W for
 # S1 (e = 0, no C_M), S2 (e = 1.68 mm, C_M), S3 (e = 1.68 mm, no C_M);
-# solid: the paper's 16 elements, dashed: 64 elements.
+# solid: the paper's 16 elements, dashed: 64 elements, dotted: the
+# recommended 24 graded elements (models/benchmark/S*_graded24.cfg).
 set terminal pngcairo size 1200,500 font ",11"
 set output "results/fig2_static_response.png"
 set datafile separator ","
@@ -15,7 +16,10 @@ plot "results/fig2_S1_n16.csv" u 1:2 w l lw 2 lc 1 t "S1 e=0, no C_M", \
      "results/fig2_S3_n16.csv" u 1:2 w l lw 2 lc 3 t "S3 e=1.68 mm, no C_M", \
      "results/fig2_S1_n64.csv" u 1:2 w l dt 2 lc 1 t "64 elements", \
      "results/fig2_S2_n64.csv" u 1:2 w l dt 2 lc 2 notitle, \
-     "results/fig2_S3_n64.csv" u 1:2 w l dt 2 lc 3 notitle
+     "results/fig2_S3_n64.csv" u 1:2 w l dt 2 lc 3 notitle, \
+     "results/fig2_S1_ng24.csv" u 1:2 w l dt 3 lw 2 lc 1 t "24 graded (recommended)", \
+     "results/fig2_S2_ng24.csv" u 1:2 w l dt 3 lw 2 lc 2 notitle, \
+     "results/fig2_S3_ng24.csv" u 1:2 w l dt 3 lw 2 lc 3 notitle
 set ylabel "midspan aerodynamic twist psi (deg)"
 set title "(b) twist"
 set key bottom left
@@ -24,5 +28,8 @@ plot "results/fig2_S1_n16.csv" u 1:3 w l lw 2 lc 1 t "S1", \
      "results/fig2_S3_n16.csv" u 1:3 w l lw 2 lc 3 t "S3", \
      "results/fig2_S1_n64.csv" u 1:3 w l dt 2 lc 1 t "64 elements", \
      "results/fig2_S2_n64.csv" u 1:3 w l dt 2 lc 2 notitle, \
-     "results/fig2_S3_n64.csv" u 1:3 w l dt 2 lc 3 notitle
+     "results/fig2_S3_n64.csv" u 1:3 w l dt 2 lc 3 notitle, \
+     "results/fig2_S1_ng24.csv" u 1:3 w l dt 3 lw 2 lc 1 t "24 graded (recommended)", \
+     "results/fig2_S2_ng24.csv" u 1:3 w l dt 3 lw 2 lc 2 notitle, \
+     "results/fig2_S3_ng24.csv" u 1:3 w l dt 3 lw 2 lc 3 notitle
 unset multiplot

@@ -11,24 +11,32 @@ mkdir -p "$out" "$tmp"
 start=$(date +%s)
 say() { printf '[paper %4ds] %s\n' $(( $(date +%s) - start )) "$*" >&2; }
 
-# A copy of a scenario on N elements (aero elements N/2), table path absolute.
+# A copy of a scenario on N elements (aero elements N/2), table path absolute;
+# N = g24: the recommended mesh, models/benchmark/S*_graded24.cfg.
 refine() {  # scenario N -> path
   local s=$1 n=$2 f="$tmp/${1}_$2.cfg"
-  sed -e "s/elements           = 16;/elements           = $n;/" \
-      -e "s/elements = 8;/elements = $((n / 2));/" \
-      -e "s#\"../aero/#\"$PWD/models/aero/#" "models/benchmark/$s.cfg" > "$f"
+  if [ "$n" = g24 ]; then
+    sed -e "s#\"../aero/#\"$PWD/models/aero/#" "models/benchmark/${s}_graded24.cfg" > "$f"
+  else
+    sed -e "s/elements           = 16;/elements           = $n;/" \
+        -e "s/elements = 8;/elements = $((n / 2));/" \
+        -e "s#\"../aero/#\"$PWD/models/aero/#" "models/benchmark/$s.cfg" > "$f"
+  fi
   echo "$f"
 }
 
+say "mesh convergence of S1 (scripts/mesh_convergence.sh)"
+scripts/mesh_convergence.sh "$out"
+
 for s in S1 S2 S3; do
-  for n in 16 64; do
+  for n in 16 64 g24; do
     m=$(refine "$s" "$n")
     say "Figure 2: static continuation of $s on $n elements, W = 0..25 m/s"
     "$GALLOP" static "$m" --wind-range 0:25:0.5 --out "$out/fig2_${s}_n$n.csv" > /dev/null
   done
 done
 for s in S1 S3; do
-  for n in 16 64; do
+  for n in 16 64 g24; do
     m=$(refine "$s" "$n")
     for w in 0 15; do
       say "Figure 3: twist along the span, $s on $n elements, W = $w m/s"
@@ -41,10 +49,13 @@ for s in S1 S2 S3; do
   "$GALLOP" stability "models/benchmark/$s.cfg" --wind-range 0:30:0.25 --out "$out/stability_$s.csv" > /dev/null
   say "onset and restabilization speeds of $s (NLopt)"
   "$GALLOP" onset "models/benchmark/$s.cfg" --wind-range 0:30 --out "$out/onset_$s.csv" > "$tmp/onset_$s.txt"
+  say "onset and restabilization speeds of $s on the recommended mesh (NLopt)"
+  "$GALLOP" onset "models/benchmark/${s}_graded24.cfg" --wind-range 0:30 --out "$out/onset_${s}_graded24.csv" \
+    > "$tmp/onset_${s}_graded24.txt"
 done
 {
   echo "scenario,event,wind_speed,mode"
-  for s in S1 S2 S3; do
+  for s in S1 S2 S3 S1_graded24 S2_graded24 S3_graded24; do
     awk -v s="$s" '/^(onset|restabilization) = [0-9]/ { m = $6; gsub(/[(,]/, "", m); printf "%s,%s,%s,%s\n", s, $1, $3, m }
                    /^onset = none/ { printf "%s,none,,\n", s }' "$tmp/onset_$s.txt"
   done

@@ -22,7 +22,7 @@ int mesh_cable_generate(gallop_model *m, int nelem, double w)
 
   double *xs = malloc((size_t)nn * sizeof *xs);
   if (!xs) return -1;
-  if (mesh_grading_x(m->span, nelem, m->grading_end, xs, &m->grading_ratio) < 0) {
+  if (mesh_grading_x(m->span, nelem, m->grading_end, m->grading_growth, xs, &m->grading_ratio) < 0) {
     free(xs);
     return -2;
   }

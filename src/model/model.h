@@ -51,6 +51,7 @@ typedef struct {
   int prestressed;          /* 1: reference = self-weight equilibrium  */
   int clamped;              /* 1: ends clamped, 0: pinned              */
   double grading_end;       /* cable.grading.end_length (m in x), 0 = uniform */
+  double grading_growth;    /* cable.grading.ratio, 0 = not given (grow to midspan) */
   double grading_ratio;     /* the common ratio of neighbouring element lengths, 1 = uniform */
   int straight_elements;    /* cable.element = "straight": the paper's straight-chord
                                element (no curved reference, lumped loads only) */

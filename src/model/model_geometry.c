@@ -23,9 +23,10 @@
  * uniform spacing span/elements). */
 static int model_read_grading(mk_ctx *c, const config_setting_t *g, int nelem, gallop_model *m)
 {
-  static const char *const keys[] = { "end_length", NULL };
+  static const char *const keys[] = { "end_length", "ratio", NULL };
   const config_setting_t *gr = config_setting_get_member(g, "grading");
   m->grading_end = 0.0;
+  m->grading_growth = 0.0;
   m->grading_ratio = 1.0;
   if (!gr) return 0;
   if (config_setting_type(gr) != CONFIG_TYPE_GROUP)
@@ -34,6 +35,14 @@ static int model_read_grading(mk_ctx *c, const config_setting_t *g, int nelem, g
   if (mk_check_keys(c, gr, "cable.grading", keys) < 0) return -1;
   if (mk_number(c, gr, "cable.grading", "end_length", MK_REQUIRED, MK_POSITIVE, &m->grading_end) < 0)
     return -1;
+  const config_setting_t *sr = config_setting_get_member(gr, "ratio");
+  if (sr) {
+    if (mk_number(c, gr, "cable.grading", "ratio", MK_REQUIRED, MK_POSITIVE, &m->grading_growth) < 0)
+      return -1;
+    if (!(m->grading_growth > 1.0) || !(m->grading_growth <= MESH_GRADING_MAX_RATIO))
+      return mk_error(c, sr, "cable.grading.ratio", "must lie in (1, %g] (got %g)",
+                      MESH_GRADING_MAX_RATIO, m->grading_growth);
+  }
   if (!(m->grading_end < m->span / nelem))
     return mk_error(c, config_setting_get_member(gr, "end_length"), "cable.grading.end_length",
                     "must be shorter than the uniform spacing span/elements = %g m (got %g m)",
@@ -154,7 +163,8 @@ int model_read_cable(mk_ctx *c, const config_setting_t *root, gallop_model *m)
   if (gen == -2)
     return mk_error(c, config_setting_get_member(g, "grading"), "cable.grading.end_length",
                     "too short for %d elements: neighbouring elements would differ by more "
-                    "than a factor %g (give more elements or a longer end_length)",
+                    "than a factor %g, or the given ratio cannot fill the span (give more "
+                    "elements, a longer end_length or a larger ratio)",
                     nelem, MESH_GRADING_MAX_RATIO);
   if (gen < 0) return mk_error(c, g, "cable", "out of memory for %d elements", nelem);
   if (su) {

@@ -20,6 +20,7 @@
 
 #include "core/so3.h"
 #include "model/model_geometry.h"
+#include "model/mesh_grading.h"
 #include "model/model_keys.h"
 
 /* Above these a value is taken for a unit mistake. */
@@ -250,6 +251,11 @@ static int read_aero(mk_ctx *c, const config_setting_t *g, gallop_model *m)
     m->aero_elem[3 * k + 1] = 2 * s * k + s;
     m->aero_elem[3 * k + 2] = 2 * s * (k + 1);
   }
+  if (mesh_aero_halves_check(m) >= 0)
+    return mk_error(c, se ? se : g, "aero.elements",
+                    "aerodynamic element %d has halves that differ by more than a factor 3 "
+                    "(graded mesh): its centre node leaves the middle half of its span; use "
+                    "more aerodynamic elements or a milder cable.grading", mesh_aero_halves_check(m));
 
   const char *table;
   if (mk_string(c, g, "aero", "table", MK_REQUIRED, &table) < 0) return -1;

@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# mesh_convergence.sh -- the mesh-convergence study of scenario S1 (called by
+# scripts/paper.sh; runs alone too: scripts/mesh_convergence.sh [OUTDIR]).
+#
+# For each mesh: the midspan swing and twist at 10 and 25 m/s (gallop
+# static), the six lowest still-air frequencies matched by mode name (gallop
+# modes), the linear onset and restabilization over 0-30 m/s (gallop onset).
+# Families: uniform curved, graded curved (cable.grading), uniform
+# straight (the paper's element), and the converged reference: uniform curved
+# on REF_N elements (default 512).  Writes OUTDIR/mesh_convergence.csv
+# (errors against the reference in mesh_convergence_errors.csv) and draws
+# OUTDIR/mesh_convergence.png with scripts/mesh_convergence.gp.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+GALLOP=${GALLOP:-build/gallop}
+out=${1:-results}
+REF_N=${REF_N:-512}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+mkdir -p "$out"
+start=$(date +%s)
+say() { printf '[mesh %4ds] %s\n' $(( $(date +%s) - start )) "$*" >&2; }
+
+MODES="out-of-plane-1 in-plane-antisymmetric-1 in-plane-symmetric-1 out-of-plane-2 out-of-plane-3 in-plane-symmetric-2"
+
+# S1 on N elements (aero N/2), graded to end length H (0: uniform) with
+# growth ratio R (0: grow to midspan), element E.
+variant() {  # N H R E -> path
+  local n=$1 h=$2 r=$3 e=$4 f="$tmp/S1_$1_$2_$3_$4.cfg" extra=""
+  [ "$h" != 0 ] && extra="grading = { end_length = $h; $([ "$r" != 0 ] && echo "ratio = $r;") };"
+  sed -e "s/elements           = 16;/elements           = $n;/" \
+      -e "s/elements = 8;/elements = $((n / 2));/" \
+      -e "s#ends               = \"clamped\";#ends = \"clamped\"; element = \"$e\"; $extra#" \
+      -e "s#\"../aero/#\"$PWD/models/aero/#" models/benchmark/S1.cfg > "$f"
+  echo "$f"
+}
+
+# One CSV row for family F on N elements, end length H, ratio R, element E.
+measure() {  # F N H R E
+  local m row
+  m=$(variant "$2" "$3" "$4" "$5")
+  row="$1,$2,$3,$4,$5"
+  row="$row,$("$GALLOP" check "$m" 2>/dev/null | awk '/^end_element_length/ { print $3 }')"
+  for w in 10 25; do
+    row="$row,$("$GALLOP" static "$m" --wind "$w" | awk '/^midspan_swing/ { s = $3 } /^midspan_twist/ { t = $3 } END { printf "%s,%s", s, t }')"
+  done
+  "$GALLOP" modes "$m" --count 8 --undamped --out "$tmp/modes.csv" > /dev/null
+  for t in $MODES; do
+    row="$row,$(awk -F, -v t="$t" '$5 == t { print $2; exit }' "$tmp/modes.csv")"
+  done
+  "$GALLOP" onset "$m" --wind-range 0:30 --out "$tmp/onset.csv" > "$tmp/onset.txt"
+  row="$row,$(awk '/^onset = [0-9]/ && !o { o = $3 } /^restabilization = [0-9]/ && !r { r = $3 }
+                   END { printf "%s,%s", o ? o : "none", r ? r : "none" }' "$tmp/onset.txt")"
+  echo "$row"
+}
+
+csv="$out/mesh_convergence.csv"
+{
+  echo "family,elements,end_length_m,grading_ratio,element,end_element_m,swing10_deg,twist10_deg,swing25_deg,twist25_deg,f_oop1_hz,f_ipa1_hz,f_ips1_hz,f_oop2_hz,f_oop3_hz,f_ips2_hz,onset_ms,restabilization_ms"
+  say "reference: uniform curved, $REF_N elements"; measure reference "$REF_N" 0 0 curved
+  for n in 16 32 64; do say "uniform curved, $n elements"; measure uniform-curved "$n" 0 0 curved; done
+  # grown to midspan (ratio 0), and grown by 2 to a uniform interior
+  for g in "16 2 0" "16 2 2" "20 1 2" "24 2 2" "24 1 2"; do
+    set -- $g
+    say "graded curved, $1 elements, end $2 m, ratio $3"; measure graded-curved "$1" "$2" "$3" curved
+  done
+  for n in 16 64; do say "uniform straight, $n elements"; measure uniform-straight "$n" 0 0 straight; done
+} > "$csv"
+
+# Errors against the reference row: relative (%) for swings, frequencies and
+# speeds, absolute (deg) for twists.
+awk -F, 'NR == 1 { next } { row[NR] = $0 } $1 == "reference" { for (i = 1; i <= NF; i++) ref[i] = $i }
+  END {
+    print "family,elements,end_length_m,grading_ratio,element,swing10_pct,twist10_deg,swing25_pct,twist25_deg,f_max_pct,onset_pct,restabilization"
+    for (k = 2; k <= NR; k++) {
+      n = split(row[k], v, ",")
+      if (v[1] == "reference") continue
+      fm = 0
+      for (i = 11; i <= 16; i++) { e = 100 * (v[i] - ref[i]) / ref[i]; if (e < 0) e = -e; if (e > fm) fm = e }
+      on = (v[17] == "none" || ref[17] == "none") ? "n/a" : sprintf("%.3f", 100 * (v[17] - ref[17]) / ref[17])
+      printf "%s,%s,%s,%s,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%s,%s\n", v[1], v[2], v[3], v[4], v[5],
+             100 * (v[7] - ref[7]) / ref[7], v[8] - ref[8], 100 * (v[9] - ref[9]) / ref[9], v[10] - ref[10],
+             fm, on, v[18]
+    }
+  }' "$csv" > "$out/mesh_convergence_errors.csv"
+gnuplot -e "dir='$out'" scripts/mesh_convergence.gp
+say "wrote $csv, $out/mesh_convergence_errors.csv and $out/mesh_convergence.png"
