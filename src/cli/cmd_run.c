@@ -27,16 +27,21 @@
 #include "../analysis/dynamics.h"
 #include "../analysis/stability.h"
 #include "cli.h"
+#include "out_run.h"
+#include "out_stations.h"
 
 static const char run_usage[] =
   "usage: gallop run MODEL --wind W --duration T [--integrator ida|cvode|arkode]\n"
   "                  [--rtol R] [--atol A] [--output-step DT] [--perturb MODE:AMP]\n"
   "                  [--rotary-inertia J] [--max-step H] [--max-steps N] [--max-order K]\n"
-  "                  --out FILE\n";
+  "                  [--stations X1,X2,...] [--forces FILE] [--fields FILE]\n"
+  "                  [--envelope FILE [--settle T]] [--vtk DIR] --out FILE\n";
 
 typedef struct {
   FILE *f;
   dyn_stations st;
+  const station_set *chosen;  /* --stations, or NULL: st */
+  out_run *extra;             /* forces, fields, envelope, VTK, peaks */
   double maxabs[5];
   double duration, t_wall0, t_last_progress;
   int progress, drawn;
@@ -47,8 +52,10 @@ static int run_row(void *ctx, double t, const double *y)
   run_output *ro = ctx;
   double h[5];
   dyn_stations_eval(&ro->st, y, h);
-  fprintf(ro->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t, h[0], h[1], h[2], h[3], h[4]);
+  if (ro->chosen) station_set_row(ro->chosen, ro->f, t, y);
+  else fprintf(ro->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t, h[0], h[1], h[2], h[3], h[4]);
   fflush(ro->f);
+  out_run_row(ro->extra, t, y);
   for (int k = 0; k < 5; k++) ro->maxabs[k] = fmax(ro->maxabs[k], fabs(h[k]));
   if (ro->progress) {
     const double now = dyn_clock();
@@ -64,7 +71,8 @@ static int run_row(void *ctx, double t, const double *y)
 
 int cmd_run(int argc, char **argv)
 {
-  const char *model_path = NULL, *out = NULL, *integrator = "ida", *perturb = NULL;
+  const char *model_path = NULL, *out = NULL, *integrator = "ida", *perturb = NULL, *stations = NULL;
+  out_run_paths xp = { NULL, NULL, NULL, NULL, NAN };
   double W = NAN, J = NAN;
   dyn_options o;
   dyn_options_default(&o);
@@ -83,6 +91,12 @@ int cmd_run(int argc, char **argv)
     else if (!strcmp(argv[i], "--max-order")) { o.max_order = cli_int("--max-order", val); i++; }
     else if (!strcmp(argv[i], "--rotary-inertia")) { J = cli_double("--rotary-inertia", val); i++; }
     else if (!strcmp(argv[i], "--perturb") && val) { perturb = val; i++; }
+    else if (!strcmp(argv[i], "--stations") && val) { stations = val; i++; }
+    else if (!strcmp(argv[i], "--forces") && val) { xp.forces = val; i++; }
+    else if (!strcmp(argv[i], "--fields") && val) { xp.fields = val; i++; }
+    else if (!strcmp(argv[i], "--envelope") && val) { xp.envelope = val; i++; }
+    else if (!strcmp(argv[i], "--settle")) { xp.settle = cli_double("--settle", val); i++; }
+    else if (!strcmp(argv[i], "--vtk") && val) { xp.vtk = val; i++; }
     else if (argv[i][0] == '-') { fprintf(stderr, "gallop run: unknown option '%s'\n%s", argv[i], run_usage); return 2; }
     else if (!model_path) model_path = argv[i];
     else { fprintf(stderr, "gallop run: unexpected argument '%s'\n", argv[i]); return 2; }
@@ -111,6 +125,11 @@ int cmd_run(int argc, char **argv)
   dyn_problem p;
   memset(&p, 0, sizeof p);
   FILE *f = NULL;
+  station_set chosen;
+  memset(&chosen, 0, sizeof chosen);
+  out_run extra;
+  memset(&extra, 0, sizeof extra);
+  int extra_open = 0;
   if (stability_move_to(c, W)) {
     fprintf(stderr, "gallop run: static equilibrium at W = %g m/s: %s\n", W, c->err);
     status = 1;
@@ -160,8 +179,11 @@ int cmd_run(int argc, char **argv)
     status = 1;
     goto done;
   }
-  f = cli_csv_open(out, "t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg", argc, argv);
+  if (stations && (status = station_set_init(&chosen, s, c->q, stations))) goto done;
+  f = cli_csv_open(out, stations ? chosen.header : "t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg", argc, argv);
   if (!f) { status = 1; goto done; }
+  extra_open = 1;
+  if (out_run_open(&extra, s, W, o.duration, &xp, argc, argv)) { status = 1; goto done; }
 
   printf("model = %s\n", m->path);
   printf("integrator = %s\n", T->name);
@@ -183,11 +205,16 @@ int cmd_run(int argc, char **argv)
   run_output ro;
   memset(&ro, 0, sizeof ro);
   ro.f = f;
+  ro.chosen = stations ? &chosen : NULL;
+  ro.extra = &extra;
   dyn_stations_init(&ro.st, s, c->q);
   ro.duration = o.duration;
   ro.progress = cli_progress_enabled();
   ro.t_wall0 = dyn_clock();
-  printf("stations = node %d (quarter span), node %d (midspan)\n", ro.st.quarter, ro.st.mid);
+  if (stations)
+    for (int k = 0; k < chosen.n; k++) printf("station_%g = node %d\n", chosen.xreq[k], chosen.node[k]);
+  else
+    printf("stations = node %d (quarter span), node %d (midspan)\n", ro.st.quarter, ro.st.mid);
   printf("static_twist_mid = %.6f deg\n", ro.st.twist0_deg);
   printf("rtol = %.3g\n", o.rtol);
   printf("atol = %.3g (every component)\n", o.atol);
@@ -225,6 +252,8 @@ int cmd_run(int argc, char **argv)
   printf("max_abs_twist_mid = %.6f deg\n", ro.maxabs[4]);
 
 done:
+  if (extra_open && out_run_close(&extra, stdout)) status = status ? status : 1;
+  station_set_free(&chosen);
   if (f && fclose(f)) status = status ? status : 1;
   dyn_problem_free(&p);
   free(dq);

@@ -11,6 +11,7 @@
 #include "../analysis/static_solve.h"
 #include "../system/jacobian_check.h"
 #include "cli.h"
+#include "out_forces.h"
 #include "static_paths.h"
 
 /* Tolerance on the relative FD error that --check-jacobian calls a pass. */
@@ -164,6 +165,17 @@ int cmd_static(int argc, char **argv)
     double u[3], rv[3];
     system_node_motion(s, q, tip, u, rv);
     printf("last_node_displacement = %.9g %.9g %.9g m\n", u[0], u[1], u[2]);
+  }
+  {
+    reactions rx;
+    double *R = NULL;
+    if (reactions_init(&rx, s) == 0 && (R = malloc(6 * (size_t)(rx.nsup + 1) * sizeof *R))) {
+      const gallop_params pr = { W, res.lambda };
+      reactions_eval(&rx, q, NULL, pr, R);
+      out_reactions_print(stdout, &rx, R);
+    }
+    free(R);
+    reactions_free(&rx);
   }
   int status = rc ? 1 : 0;
   if (nodes_path && write_nodes(nodes_path, s, q, argc, argv)) status = 1;

@@ -80,6 +80,26 @@ int system_forces(gallop_system *s, const double *q, const double *qd,
                   gallop_params p, double *r, double *K, double *C, double *FW);
 
 /*
+ * The same assembly on every DOF of every node, restrained ones included:
+ * f6 (6 nnodes, [fx fy fz mx my mz] node by node, global axes) receives the
+ * parts of F selected by `parts` (a SYS_PART_* mask) without damping (the
+ * Rayleigh matrix acts on the free DOFs only, so it loads no support).  At a
+ * restrained DOF the full F (every part) is the force the support exerts on
+ * the cable (src/analysis/reactions.h); the sum of the parts over all DOFs
+ * is what global equilibrium balances.  Returns as system_forces, or -1 out
+ * of memory.  Allocates (not for the integrators' inner loops).
+ */
+enum {
+  SYS_PART_BEAM = 1,          /* f_int: the beam elements' internal forces   */
+  SYS_PART_AERO = 2,          /* -f_aero                                    */
+  SYS_PART_GRAVITY = 4,       /* -lambda (f_grav + f_dead)                  */
+  SYS_PART_ECCENTRICITY = 8,  /* -lambda f_ecc                              */
+  SYS_PART_ALL = 15
+};
+int system_nodal_forces(gallop_system *s, const double *q, const double *qd, gallop_params p,
+                        unsigned parts, double *f6);
+
+/*
  * Rayleigh damping C = a M + b K0, K0 the tangent at the equilibrium q0 in
  * still air (W = 0, lambda = 1); a = b = 0 removes it.  Returns 0, the
  * system_forces code of the K0 assembly, or -1 (out of memory; no damping

@@ -8,6 +8,7 @@
 #include "system.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "../core/so3.h"
@@ -57,12 +58,13 @@ static void spin_to_theta_columns(double *Ke, int nd, const int *nodes, const do
   }
 }
 
-/* r[dofs of nodes] += sign * fe */
-static void scatter_vector(const gallop_system *s, const int *nodes, int nn, const double *fe,
+/* r[rows of the dofs of nodes] += sign * fe, rows = rowmap[6 node + k]
+ * (s->eq for F; the identity for the nodal forces of system_nodal_forces). */
+static void scatter_vector(const int *rowmap, const int *nodes, int nn, const double *fe,
                            double sign, double *r)
 {
   for (int a = 0; a < 6 * nn; a++) {
-    const int row = s->eq[6 * nodes[a / 6] + a % 6];
+    const int row = rowmap[6 * nodes[a / 6] + a % 6];
     if (row >= 0) r[row] += sign * fe[a];
   }
 }
@@ -75,7 +77,7 @@ static void scatter_matrix(const int *slots, int nd, const double *Ke, double si
 
 /* Returns the number of elements that flagged a state outside the
  * formulation (local rotation near pi, degenerate frame). */
-static int assemble_beams(gallop_system *s, double *r, double *K)
+static int assemble_beams(gallop_system *s, const int *rowmap, double *r, double *K)
 {
   int bad = 0;
   const gallop_model *m = s->model;
@@ -86,7 +88,7 @@ static int assemble_beams(gallop_system *s, double *r, double *K)
     bad += beam_corot_eval_curved(&sec, m->L0[e], m->E0 + 9 * e, s->beam_cv + e, s->xnode + 3 * nd[0],
                                   s->xnode + 3 * nd[1], s->Rnode + 9 * nd[0], s->Rnode + 9 * nd[1], f,
                                   K ? Ke : NULL, NULL) != 0;
-    scatter_vector(s, nd, 2, f, 1.0, r);
+    scatter_vector(rowmap, nd, 2, f, 1.0, r);
     if (K) {
       spin_to_theta_columns(Ke, 12, nd, s->Tnode);
       scatter_matrix(s->beam_slot + 144 * e, 12, Ke, 1.0, K);
@@ -95,7 +97,8 @@ static int assemble_beams(gallop_system *s, double *r, double *K)
   return bad;
 }
 
-static void assemble_aero(gallop_system *s, double W, double *r, double *K, double *C, double *FW)
+static void assemble_aero(gallop_system *s, const int *rowmap, double W, double *r, double *K,
+                          double *C, double *FW)
 {
   const gallop_model *m = s->model;
   const aero_params ap = { m->rho, m->D, m->aero_moment, m->table };
@@ -111,8 +114,8 @@ static void assemble_aero(gallop_system *s, double W, double *r, double *K, doub
     }
     aero_element_eval(&ap, X0, A0, x, v, R, W, m->wind_dir, f, K ? Kq : NULL, C ? Kv : NULL,
                       FW ? fW : NULL);
-    scatter_vector(s, nd, 3, f, -1.0, r);
-    if (FW) scatter_vector(s, nd, 3, fW, -1.0, FW);
+    scatter_vector(rowmap, nd, 3, f, -1.0, r);
+    if (FW) scatter_vector(rowmap, nd, 3, fW, -1.0, FW);
     const int *slots = s->aero_slot + 324 * e;
     if (K) {
       spin_to_theta_columns(Kq, 18, nd, s->Tnode);
@@ -128,25 +131,26 @@ static void assemble_aero(gallop_system *s, double W, double *r, double *K, doub
 }
 
 /* Gravity and dead loads: lambda times constant nodal forces. */
-static void assemble_dead_loads(const gallop_system *s, double lambda, double *r)
+static void assemble_dead_loads(const gallop_system *s, const int *rowmap, double lambda, double *r)
 {
   const gallop_model *m = s->model;
   for (int i = 0; i < s->nnodes; i++)
     for (int k = 0; k < 3; k++) {
-      const int row = s->eq[6 * i + k];
+      const int row = rowmap[6 * i + k];
       if (row >= 0) r[row] -= lambda * s->node_mass[i] * m->gravity[k];
     }
   for (int l = 0; l < m->nloads; l++) {
     const gallop_load *ld = m->loads + l;
     for (int k = 0; k < 3; k++) {
-      const int rf = s->eq[6 * ld->node + k], rm = s->eq[6 * ld->node + 3 + k];
+      const int rf = rowmap[6 * ld->node + k], rm = rowmap[6 * ld->node + 3 + k];
       if (rf >= 0) r[rf] -= lambda * ld->force[k];
       if (rm >= 0) r[rm] -= lambda * ld->moment[k];
     }
   }
 }
 
-static void assemble_eccentricity(gallop_system *s, double lambda, double *r, double *K)
+static void assemble_eccentricity(gallop_system *s, const int *rowmap, double lambda, double *r,
+                                  double *K)
 {
   const gallop_model *m = s->model;
   if (m->ice_e == 0.0 || m->mass == 0.0) return;
@@ -155,7 +159,7 @@ static void assemble_eccentricity(gallop_system *s, double lambda, double *r, do
     eccentricity_torque(s->trib[i], m->mass, m->ice_e, m->gravity, s->Rnode + 9 * i,
                         m->A0 + 3 * i, M, K ? Ke : NULL);
     for (int k = 0; k < 3; k++) {
-      const int row = s->eq[6 * i + 3 + k];
+      const int row = rowmap[6 * i + 3 + k];
       if (row >= 0) r[row] -= lambda * M[k];
     }
     if (!K) continue;
@@ -207,10 +211,33 @@ int system_forces(gallop_system *s, const double *q, const double *qd,
 
   gather_nodes(s, q, qd, K != NULL || C != NULL, &theta_max);
   if (theta_max > THETA_LIMIT) return 2;
-  const int bad = assemble_beams(s, r, K);
-  if (m->has_aero) assemble_aero(s, p.W, r, K, C, FW);
-  assemble_dead_loads(s, p.lambda, r);
-  assemble_eccentricity(s, p.lambda, r, K);
+  const int bad = assemble_beams(s, s->eq, r, K);
+  if (m->has_aero) assemble_aero(s, s->eq, p.W, r, K, C, FW);
+  assemble_dead_loads(s, s->eq, p.lambda, r);
+  assemble_eccentricity(s, s->eq, p.lambda, r, K);
   assemble_damping(s, qd, r, C);
   return bad ? 1 : 0;
+}
+
+int system_nodal_forces(gallop_system *s, const double *q, const double *qd, gallop_params p,
+                        unsigned parts, double *f6)
+{
+  const gallop_model *m = s->model;
+  const int n6 = 6 * s->nnodes;
+  int *ident = malloc((size_t)n6 * sizeof *ident);
+  if (!ident) return -1;
+  for (int i = 0; i < n6; i++) ident[i] = i;
+  memset(f6, 0, (size_t)n6 * sizeof *f6);
+  double theta_max;
+  gather_nodes(s, q, qd, 0, &theta_max);
+  int bad = 0;
+  if (theta_max > THETA_LIMIT) bad = 2;
+  else {
+    if (parts & SYS_PART_BEAM) bad = assemble_beams(s, ident, f6, NULL) ? 1 : 0;
+    if ((parts & SYS_PART_AERO) && m->has_aero) assemble_aero(s, ident, p.W, f6, NULL, NULL, NULL);
+    if (parts & SYS_PART_GRAVITY) assemble_dead_loads(s, ident, p.lambda, f6);
+    if (parts & SYS_PART_ECCENTRICITY) assemble_eccentricity(s, ident, p.lambda, f6, NULL);
+  }
+  free(ident);
+  return bad;
 }

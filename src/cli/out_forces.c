@@ -1,0 +1,62 @@
+/*
+ * out_forces.c -- formatting of reactions and axial forces (out_forces.h).
+ */
+#include "out_forces.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+void out_reactions_print(FILE *f, const reactions *r, const double *R)
+{
+  for (int j = 0; j < r->nsup; j++) {
+    const double *Rj = R + 6 * j;
+    double v, h;
+    reactions_split(r, Rj, &v, &h);
+    fprintf(f, "support%d_node = %d\n", j + 1, r->node[j]);
+    fprintf(f, "support%d_force = %.9g %.9g %.9g N\n", j + 1, Rj[0], Rj[1], Rj[2]);
+    fprintf(f, "support%d_moment = %.9g %.9g %.9g N m\n", j + 1, Rj[3], Rj[4], Rj[5]);
+    fprintf(f, "support%d_vertical = %.9g N\n", j + 1, v);
+    fprintf(f, "support%d_horizontal = %.9g N\n", j + 1, h);
+  }
+}
+
+FILE *out_forces_open(const char *path, const reactions *r, int argc, char **argv)
+{
+  const int ne = r->s->model->nelem;
+  const size_t len = 16 + 16 * (size_t)ne + 96 * (size_t)r->nsup;
+  char *h = malloc(len);
+  if (!h) { fprintf(stderr, "gallop: out of memory for the header of %s\n", path); return NULL; }
+  size_t w = (size_t)snprintf(h, len, "t");
+  for (int e = 0; e < ne; e++) w += (size_t)snprintf(h + w, len - w, ",axial_%d", e);
+  static const char *comp[6] = { "fx", "fy", "fz", "mx", "my", "mz" };
+  for (int j = 0; j < r->nsup; j++)
+    for (int k = 0; k < 6; k++) w += (size_t)snprintf(h + w, len - w, ",support%d_%s", j + 1, comp[k]);
+  FILE *f = cli_csv_open(path, h, argc, argv);
+  free(h);
+  return f;
+}
+
+void out_forces_row(FILE *f, const reactions *r, double t, const double *N, const double *R)
+{
+  fprintf(f, "%.17g", t);
+  for (int e = 0; e < r->s->model->nelem; e++) fprintf(f, ",%.10g", N[e]);
+  for (int k = 0; k < 6 * r->nsup; k++) fprintf(f, ",%.10g", R[k]);
+  fputc('\n', f);
+}
+
+void out_peaks_print(FILE *f, const reactions *r, const reactions_peaks *pk)
+{
+  if (pk->count == 0) return;
+  fprintf(f, "max_tension = %.6f N (element %d, t = %.4f s)\n", pk->max_tension, pk->max_tension_elem,
+          pk->max_tension_t);
+  fprintf(f, "min_tension = %.6f N (element %d, t = %.4f s)\n", pk->min_tension, pk->min_tension_elem,
+          pk->min_tension_t);
+  for (int j = 0; j < pk->nsup; j++) {
+    fprintf(f, "support%d_node = %d\n", j + 1, r->node[j]);
+    fprintf(f, "support%d_vertical_max = %.6f N\n", j + 1, pk->vert_max[j]);
+    fprintf(f, "support%d_vertical_min = %.6f N\n", j + 1, pk->vert_min[j]);
+    fprintf(f, "support%d_horizontal_max = %.6f N\n", j + 1, pk->horiz_max[j]);
+  }
+}

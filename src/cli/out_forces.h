@@ -1,0 +1,30 @@
+/*
+ * out_forces.h -- support reactions and element axial forces as `gallop
+ * static` prints them and as `gallop run --forces FILE` writes them
+ * (reactions.h holds the mechanics; this file only formats).
+ *
+ *   --forces CSV: t, axial_<e> for every element e (N, tension positive),
+ *   then for every support k (1-based, ascending node):
+ *   support<k>_fx,_fy,_fz (N), support<k>_mx,_my,_mz (N m): the force and
+ *   moment the support exerts on the cable, global axes.
+ */
+#ifndef GALLOP_OUT_FORCES_H
+#define GALLOP_OUT_FORCES_H
+
+#include <stdio.h>
+
+#include "../analysis/reactions.h"
+
+/* `support<k>_node`, `_force`, `_moment`, `_vertical`, `_horizontal`
+ * lines for the reactions R (6 nsup). */
+void out_reactions_print(FILE *f, const reactions *r, const double *R);
+
+/* Open the --forces CSV (header and .meta); NULL with a message. */
+FILE *out_forces_open(const char *path, const reactions *r, int argc, char **argv);
+void out_forces_row(FILE *f, const reactions *r, double t, const double *N, const double *R);
+
+/* The summary lines of a run: max/min tension and per support the range of
+ * the vertical and the peak horizontal reaction. */
+void out_peaks_print(FILE *f, const reactions *r, const reactions_peaks *pk);
+
+#endif

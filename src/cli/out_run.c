@@ -1,0 +1,136 @@
+/*
+ * out_run.c -- the optional outputs of `gallop run` (out_run.h).
+ */
+#include "out_run.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../analysis/cable_measures.h"
+#include "cli.h"
+#include "out_forces.h"
+
+static FILE *fields_open(const char *path, const gallop_system *s, int argc, char **argv)
+{
+  const size_t len = 8 + 48 * (size_t)s->nnodes;
+  char *h = malloc(len);
+  if (!h) return NULL;
+  static const char *comp[6] = { "ux", "uy", "uz", "rx", "ry", "rz" };
+  size_t w = (size_t)snprintf(h, len, "t");
+  for (int i = 0; i < s->nnodes; i++)
+    for (int k = 0; k < 6; k++) w += (size_t)snprintf(h + w, len - w, ",%s_%d", comp[k], i);
+  FILE *f = cli_csv_open(path, h, argc, argv);
+  free(h);
+  return f;
+}
+
+int out_run_open(out_run *o, gallop_system *s, double W, double duration, const out_run_paths *paths,
+                 int argc, char **argv)
+{
+  memset(o, 0, sizeof *o);
+  o->s = s;
+  o->W = W;
+  o->paths = *paths;
+  o->argc = argc;
+  o->argv = argv;
+  o->settle = isnan(paths->settle) ? 0.5 * duration : paths->settle;
+  const int n = s->nnodes;
+  if (reactions_init(&o->rx, s) || reactions_peaks_init(&o->pk, o->rx.nsup)) goto oom;
+  o->N = malloc((size_t)(s->model->nelem > 0 ? s->model->nelem : 1) * sizeof *o->N);
+  o->R = malloc(6 * (size_t)(o->rx.nsup > 0 ? o->rx.nsup : 1) * sizeof *o->R);
+  o->y = malloc((size_t)n * sizeof *o->y);
+  o->z = malloc((size_t)n * sizeof *o->z);
+  if (!o->N || !o->R || !o->y || !o->z) goto oom;
+  if (paths->envelope && envelope_init(&o->env, n)) goto oom;
+  if (paths->forces && !(o->forces = out_forces_open(paths->forces, &o->rx, argc, argv))) return 1;
+  if (paths->fields && !(o->fields = fields_open(paths->fields, s, argc, argv))) return 1;
+  if (paths->vtk) {
+    char err[512];
+    if (vtk_series_open(&o->vtk, paths->vtk, "run", s, err, sizeof err)) {
+      fprintf(stderr, "gallop run: %s\n", err);
+      return 1;
+    }
+  }
+  return 0;
+oom:
+  fprintf(stderr, "gallop run: out of memory for the outputs\n");
+  return 1;
+}
+
+void out_run_row(out_run *o, double t, const double *y)
+{
+  gallop_system *s = o->s;
+  system_axial_forces(s, y, o->N);
+  reactions_eval_state(&o->rx, y, o->W, o->R);
+  reactions_peaks_add(&o->pk, &o->rx, s->model->nelem, t, o->N, o->R);
+  if (o->forces) {
+    out_forces_row(o->forces, &o->rx, t, o->N, o->R);
+    fflush(o->forces);
+  }
+  if (o->fields) {
+    fprintf(o->fields, "%.10g", t);
+    for (int i = 0; i < s->nnodes; i++) {
+      double u[3], rv[3];
+      system_node_motion(s, y, i, u, rv);
+      fprintf(o->fields, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", u[0], u[1], u[2], rv[0], rv[1], rv[2]);
+    }
+    fputc('\n', o->fields);
+    fflush(o->fields);
+  }
+  if (o->paths.envelope && t >= o->settle - 1e-9 * fabs(o->settle)) {
+    for (int i = 0; i < s->nnodes; i++) {
+      double rel[3];
+      cable_relative_position(s, y, i, rel);
+      o->y[i] = rel[1];
+      o->z[i] = rel[2];
+    }
+    envelope_add(&o->env, o->y, o->z);
+  }
+  if (o->vtk.pvd && !o->failed) {
+    char err[512];
+    if (vtk_series_frame(&o->vtk, t, y, y + s->nq, err, sizeof err)) {
+      fprintf(stderr, "gallop run: %s\n", err);
+      o->failed = 1;
+    }
+  }
+}
+
+static int envelope_write(out_run *o)
+{
+  FILE *f = cli_csv_open(o->paths.envelope, "node,x0,pp_y,pp_z,mean_y,mean_z,semi_major,semi_minor,tilt_deg",
+                         o->argc, o->argv);
+  if (!f) return 1;
+  for (int i = 0; i < o->s->nnodes; i++) {
+    envelope_node r;
+    envelope_node_result(&o->env, i, &r);
+    fprintf(f, "%d,%.10g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6f\n", i, o->s->model->X[3 * i], r.pp_y, r.pp_z,
+            r.mean_y, r.mean_z, r.major, r.minor, r.tilt_deg);
+  }
+  return fclose(f) != 0;
+}
+
+int out_run_close(out_run *o, FILE *f)
+{
+  int rc = o->failed;
+  out_peaks_print(f, &o->rx, &o->pk);
+  if (o->paths.envelope) {
+    if (o->env.count == 0) {
+      fprintf(stderr, "gallop run: no output time at or after the envelope's start %.6g s: %s not written\n",
+              o->settle, o->paths.envelope);
+      rc = 1;
+    } else {
+      fprintf(f, "envelope_window = %.6g s to the end, %ld samples\n", o->settle, o->env.count);
+      rc |= envelope_write(o);
+    }
+  }
+  if (o->forces && fclose(o->forces)) rc = 1;
+  if (o->fields && fclose(o->fields)) rc = 1;
+  if (o->vtk.pvd && vtk_series_close(&o->vtk)) rc = 1;
+  envelope_free(&o->env);
+  reactions_peaks_free(&o->pk);
+  reactions_free(&o->rx);
+  free(o->N); free(o->R); free(o->y); free(o->z);
+  memset(o, 0, sizeof *o);
+  return rc;
+}

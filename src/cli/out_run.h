@@ -1,0 +1,53 @@
+/*
+ * out_run.h -- the optional outputs of `gallop run`, fed by the same output
+ * callback as the station CSV (dyn_run's dyn_output_fn): every output step
+ * gives one state y, and each file gets its row from it.
+ *
+ *   --forces FILE    axial forces and support reactions (out_forces.h)
+ *   --fields FILE    every node's displacement and rotation vector, one row
+ *                    per output time, node-major: t, ux_0, uy_0, uz_0, rx_0,
+ *                    ry_0, rz_0, ux_1, ... (m, rad; docs/cli.md says why)
+ *   --envelope FILE  per node, over t >= settle: ranges and the best-fit
+ *                    ellipse of the y-z orbit (envelope.h), written at the end
+ *   --vtk DIR        a ParaView series (vtk_write.h)
+ * The extremes of tension and reactions are always gathered for the summary.
+ */
+#ifndef GALLOP_OUT_RUN_H
+#define GALLOP_OUT_RUN_H
+
+#include <stdio.h>
+
+#include "../analysis/envelope.h"
+#include "../analysis/reactions.h"
+#include "../io/vtk_write.h"
+
+typedef struct {
+  const char *forces, *fields, *envelope, *vtk;
+  double settle;               /* s: start of the envelope's window (NAN: half the run) */
+} out_run_paths;
+
+typedef struct {
+  gallop_system *s;
+  double W, settle;
+  out_run_paths paths;
+  int argc;
+  char **argv;
+  reactions rx;
+  reactions_peaks pk;
+  double *N, *R, *y, *z;       /* nelem, 6 nsup, nnodes, nnodes */
+  FILE *forces, *fields;
+  envelope env;
+  vtk_series vtk;
+  int failed;                  /* a write failed (reported once) */
+} out_run;
+
+/* Open what paths asks for.  0, or 1 with a message on stderr. */
+int out_run_open(out_run *o, gallop_system *s, double W, double duration, const out_run_paths *paths,
+                 int argc, char **argv);
+/* One output time. */
+void out_run_row(out_run *o, double t, const double *y);
+/* Summary lines on f, the envelope file, and close everything: 0, or 1 if a
+ * file could not be written. */
+int out_run_close(out_run *o, FILE *f);
+
+#endif
