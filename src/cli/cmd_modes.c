@@ -18,6 +18,7 @@
 #include "../analysis/stability.h"
 #include "../model/irvine.h"
 #include "cli.h"
+#include "out_modes.h"
 
 /* Irvine's frequency of a mode named family-n, or NAN. */
 static double irvine_hz(const gallop_model *m, const char *name)
@@ -41,7 +42,8 @@ static double irvine_hz(const gallop_model *m, const char *name)
 
 int cmd_modes(int argc, char **argv)
 {
-  const char *model_path = NULL, *out = NULL;
+  const char *model_path = NULL, *out = NULL, *shapes = NULL, *names = NULL, *vtk = NULL;
+  double vtk_amp = 1.0;
   double W = NAN;
   int count = 12, undamped = 0;
   modes_method method = MODES_AUTO;
@@ -50,6 +52,10 @@ int cmd_modes(int argc, char **argv)
     else if (!strcmp(argv[i], "--wind")) { W = cli_double("--wind", i + 1 < argc ? argv[i + 1] : NULL); i++; }
     else if (!strcmp(argv[i], "--count")) { count = cli_int("--count", i + 1 < argc ? argv[i + 1] : NULL); i++; }
     else if (!strcmp(argv[i], "--undamped")) undamped = 1;
+    else if (!strcmp(argv[i], "--shapes") && i + 1 < argc) shapes = argv[++i];
+    else if (!strcmp(argv[i], "--modes") && i + 1 < argc) names = argv[++i];
+    else if (!strcmp(argv[i], "--vtk") && i + 1 < argc) vtk = argv[++i];
+    else if (!strcmp(argv[i], "--vtk-amplitude")) { vtk_amp = cli_double("--vtk-amplitude", i + 1 < argc ? argv[i + 1] : NULL); i++; }
     else if (!strcmp(argv[i], "--eigensolver")) { method = cli_eigensolver(i + 1 < argc ? argv[i + 1] : NULL); i++; }
     else if (argv[i][0] == '-') { fprintf(stderr, "gallop modes: unknown option '%s'\n", argv[i]); return 2; }
     else if (!model_path) model_path = argv[i];
@@ -57,7 +63,8 @@ int cmd_modes(int argc, char **argv)
   }
   if (!model_path || !out) {
     fprintf(stderr, "usage: gallop modes MODEL [--wind W] [--count N] [--undamped] "
-                    "[--eigensolver auto|dense|arnoldi] --out FILE\n");
+                    "[--eigensolver auto|dense|arnoldi]\n"
+                    "       [--shapes FILE] [--modes NAME,NAME,...] [--vtk DIR [--vtk-amplitude A]] --out FILE\n");
     return 2;
   }
   gallop_model *m = cli_read_model(model_path);
@@ -111,6 +118,16 @@ int cmd_modes(int argc, char **argv)
       printf(")\n");
     }
     if (f && fclose(f)) status = 1;
+    if (shapes || vtk) {
+      int *which = malloc((size_t)(mr.nmodes > 0 ? mr.nmodes : 1) * sizeof *which);
+      const int nw = which ? out_modes_select(&mr, names, count, which) : -1;
+      if (nw < 0) status = 2;
+      else {
+        if (shapes && out_modes_shapes(shapes, c->s, &mr, which, nw, argc, argv)) status = 1;
+        if (vtk && out_modes_vtk(vtk, c->s, c->q, &mr, which, nw, vtk_amp)) status = 1;
+      }
+      free(which);
+    }
     modes_result_free(&mr);
   }
   stability_free(c);
