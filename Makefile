@@ -15,7 +15,8 @@ LDLIBS   := -lsundials_idas -lsundials_cvode -lsundials_arkode -lsundials_kinsol
 
 BUILD    := build
 DEBS     := gcc libc6-dev libsundials-dev libsuitesparse-dev libnlopt-dev liblapack-dev libconfig-dev \
-            libgsl-dev gnuplot-nox libcriterion-dev libarpack2-dev
+            libgsl-dev gnuplot-nox libcriterion-dev libarpack2-dev \
+            python3-meshio
 
 LIB_SRC  := $(filter-out src/cli/%,$(wildcard src/*/*.c))
 LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/%.o)

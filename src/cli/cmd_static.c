@@ -9,6 +9,7 @@
 
 #include "../analysis/cable_measures.h"
 #include "../analysis/static_solve.h"
+#include "../io/vtk_write.h"
 #include "../system/jacobian_check.h"
 #include "cli.h"
 #include "out_forces.h"
@@ -81,7 +82,7 @@ static int check_jacobian(gallop_system *s, const double *q, double W)
 
 int cmd_static(int argc, char **argv)
 {
-  const char *model_path = NULL, *nodes_path = NULL, *out = NULL, *range = NULL;
+  const char *model_path = NULL, *nodes_path = NULL, *out = NULL, *range = NULL, *vtk = NULL;
   int check = 0, steps = -1;
   double W = NAN, profile = NAN;
   cont_method method = CONT_NATURAL;
@@ -90,6 +91,7 @@ int cmd_static(int argc, char **argv)
     else if (!strcmp(argv[i], "--wind")) { W = cli_double("--wind", i + 1 < argc ? argv[i + 1] : NULL); i++; }
     else if (!strcmp(argv[i], "--steps")) { steps = cli_int("--steps", i + 1 < argc ? argv[i + 1] : NULL); i++; }
     else if (!strcmp(argv[i], "--check-jacobian")) check = 1;
+    else if (!strcmp(argv[i], "--vtk") && i + 1 < argc) vtk = argv[++i];
     else if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
     else if (!strcmp(argv[i], "--wind-range") && i + 1 < argc) range = argv[++i];
     else if (!strcmp(argv[i], "--profile")) { profile = cli_double("--profile", i + 1 < argc ? argv[i + 1] : NULL); i++; }
@@ -104,7 +106,7 @@ int cmd_static(int argc, char **argv)
     else { fprintf(stderr, "gallop static: unexpected argument '%s'\n", argv[i]); return 2; }
   }
   if (!model_path) {
-    fprintf(stderr, "usage: gallop static MODEL [--nodes FILE] [--wind W] [--steps N] [--check-jacobian]\n"
+    fprintf(stderr, "usage: gallop static MODEL [--nodes FILE] [--vtk DIR] [--wind W] [--steps N] [--check-jacobian]\n"
                     "       gallop static MODEL --wind-range A:B:STEP --out FILE [--method natural|arclength]\n"
                     "       gallop static MODEL --profile W --out FILE\n");
     return 2;
@@ -180,6 +182,10 @@ int cmd_static(int argc, char **argv)
   int status = rc ? 1 : 0;
   if (nodes_path && write_nodes(nodes_path, s, q, argc, argv)) status = 1;
   if (check && check_jacobian(s, q, W)) status = 1;
+  if (vtk) {
+    char verr[600];
+    if (vtk_write_state(vtk, "static", s, q, verr, sizeof verr)) { fprintf(stderr, "gallop static: %s\n", verr); status = 1; }
+  }
   free(q);
   system_free(s);
   model_free(m);

@@ -137,3 +137,13 @@ int vtk_series_close(vtk_series *w)
   w->pvd = NULL;
   return rc;
 }
+
+int vtk_write_state(const char *dir, const char *base, const gallop_system *s, const double *q, char *err,
+                    size_t errlen)
+{
+  vtk_series w;
+  if (vtk_series_open(&w, dir, base, s, err, errlen)) return 1;
+  int rc = vtk_series_frame(&w, 0.0, q, NULL, err, errlen);
+  if (vtk_series_close(&w) && !rc) { snprintf(err, errlen, "writing %s/%s.pvd failed", dir, base); rc = 1; }
+  return rc;
+}

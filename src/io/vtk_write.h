@@ -40,4 +40,8 @@ int vtk_series_frame(vtk_series *w, double time, const double *q, const double *
 /* Finish the .pvd.  0, or 1 if it could not be written. */
 int vtk_series_close(vtk_series *w);
 
+/* A series of one frame: the state q at rest (a static equilibrium). */
+int vtk_write_state(const char *dir, const char *base, const gallop_system *s, const double *q, char *err,
+                    size_t errlen);
+
 #endif
