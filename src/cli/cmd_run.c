@@ -212,7 +212,8 @@ int cmd_run(int argc, char **argv)
   ro.progress = cli_progress_enabled();
   ro.t_wall0 = dyn_clock();
   if (stations)
-    for (int k = 0; k < chosen.n; k++) printf("station_%g = node %d\n", chosen.xreq[k], chosen.node[k]);
+    for (int k = 0; k < chosen.n; k++)
+      printf("station_%g = node %d, static twist %.6f deg\n", chosen.xreq[k], chosen.node[k], chosen.twist0[k]);
   else
     printf("stations = node %d (quarter span), node %d (midspan)\n", ro.st.quarter, ro.st.mid);
   printf("static_twist_mid = %.6f deg\n", ro.st.twist0_deg);

@@ -46,17 +46,17 @@ void out_forces_row(FILE *f, const reactions *r, double t, const double *N, cons
   fputc('\n', f);
 }
 
-void out_peaks_print(FILE *f, const reactions *r, const reactions_peaks *pk)
+void out_peaks_print(FILE *f, const char *prefix, const reactions *r, const reactions_peaks *pk)
 {
   if (pk->count == 0) return;
-  fprintf(f, "max_tension = %.6f N (element %d, t = %.4f s)\n", pk->max_tension, pk->max_tension_elem,
+  fprintf(f, "%smax_tension = %.6f N (element %d, t = %.4f s)\n", prefix, pk->max_tension, pk->max_tension_elem,
           pk->max_tension_t);
-  fprintf(f, "min_tension = %.6f N (element %d, t = %.4f s)\n", pk->min_tension, pk->min_tension_elem,
+  fprintf(f, "%smin_tension = %.6f N (element %d, t = %.4f s)\n", prefix, pk->min_tension, pk->min_tension_elem,
           pk->min_tension_t);
   for (int j = 0; j < pk->nsup; j++) {
-    fprintf(f, "support%d_node = %d\n", j + 1, r->node[j]);
-    fprintf(f, "support%d_vertical_max = %.6f N\n", j + 1, pk->vert_max[j]);
-    fprintf(f, "support%d_vertical_min = %.6f N\n", j + 1, pk->vert_min[j]);
-    fprintf(f, "support%d_horizontal_max = %.6f N\n", j + 1, pk->horiz_max[j]);
+    if (!*prefix) fprintf(f, "support%d_node = %d\n", j + 1, r->node[j]);
+    fprintf(f, "%ssupport%d_vertical_max = %.6f N\n", prefix, j + 1, pk->vert_max[j]);
+    fprintf(f, "%ssupport%d_vertical_min = %.6f N\n", prefix, j + 1, pk->vert_min[j]);
+    fprintf(f, "%ssupport%d_horizontal_max = %.6f N\n", prefix, j + 1, pk->horiz_max[j]);
   }
 }

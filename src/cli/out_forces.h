@@ -24,7 +24,8 @@ FILE *out_forces_open(const char *path, const reactions *r, int argc, char **arg
 void out_forces_row(FILE *f, const reactions *r, double t, const double *N, const double *R);
 
 /* The summary lines of a run: max/min tension and per support the range of
- * the vertical and the peak horizontal reaction. */
-void out_peaks_print(FILE *f, const reactions *r, const reactions_peaks *pk);
+ * the vertical and the peak horizontal reaction, names prefixed by prefix
+ * ("" for the whole run, "settled_" for the envelope's window). */
+void out_peaks_print(FILE *f, const char *prefix, const reactions *r, const reactions_peaks *pk);
 
 #endif

@@ -36,7 +36,9 @@ int out_run_open(out_run *o, gallop_system *s, double W, double duration, const 
   o->argv = argv;
   o->settle = isnan(paths->settle) ? 0.5 * duration : paths->settle;
   const int n = s->nnodes;
-  if (reactions_init(&o->rx, s) || reactions_peaks_init(&o->pk, o->rx.nsup)) goto oom;
+  if (reactions_init(&o->rx, s) || reactions_peaks_init(&o->pk, o->rx.nsup) ||
+      reactions_peaks_init(&o->pk_settled, o->rx.nsup))
+    goto oom;
   o->N = malloc((size_t)(s->model->nelem > 0 ? s->model->nelem : 1) * sizeof *o->N);
   o->R = malloc(6 * (size_t)(o->rx.nsup > 0 ? o->rx.nsup : 1) * sizeof *o->R);
   o->y = malloc((size_t)n * sizeof *o->y);
@@ -86,6 +88,7 @@ void out_run_row(out_run *o, double t, const double *y)
       o->z[i] = rel[2];
     }
     envelope_add(&o->env, o->y, o->z);
+    reactions_peaks_add(&o->pk_settled, &o->rx, s->model->nelem, t, o->N, o->R);
   }
   if (o->vtk.pvd && !o->failed) {
     char err[512];
@@ -113,7 +116,7 @@ static int envelope_write(out_run *o)
 int out_run_close(out_run *o, FILE *f)
 {
   int rc = o->failed;
-  out_peaks_print(f, &o->rx, &o->pk);
+  out_peaks_print(f, "", &o->rx, &o->pk);
   if (o->paths.envelope) {
     if (o->env.count == 0) {
       fprintf(stderr, "gallop run: no output time at or after the envelope's start %.6g s: %s not written\n",
@@ -121,6 +124,7 @@ int out_run_close(out_run *o, FILE *f)
       rc = 1;
     } else {
       fprintf(f, "envelope_window = %.6g s to the end, %ld samples\n", o->settle, o->env.count);
+      out_peaks_print(f, "settled_", &o->rx, &o->pk_settled);
       rc |= envelope_write(o);
     }
   }
@@ -129,6 +133,7 @@ int out_run_close(out_run *o, FILE *f)
   if (o->vtk.pvd && vtk_series_close(&o->vtk)) rc = 1;
   envelope_free(&o->env);
   reactions_peaks_free(&o->pk);
+  reactions_peaks_free(&o->pk_settled);
   reactions_free(&o->rx);
   free(o->N); free(o->R); free(o->y); free(o->z);
   memset(o, 0, sizeof *o);

@@ -33,7 +33,7 @@ typedef struct {
   int argc;
   char **argv;
   reactions rx;
-  reactions_peaks pk;
+  reactions_peaks pk, pk_settled;   /* the whole run; t >= settle (with --envelope) */
   double *N, *R, *y, *z;       /* nelem, 6 nsup, nnodes, nnodes */
   FILE *forces, *fields;
   envelope env;
