@@ -111,6 +111,10 @@ gnuplot scripts/fig2.gp
 gnuplot scripts/fig3.gp
 gnuplot scripts/fig_growth.gp
 gnuplot scripts/fig4.gp
+say "S1 at 10 m/s: support loads, tensions, envelope and mode shapes (scripts/loads_s1.sh)"
+GALLOP="$GALLOP" scripts/loads_s1.sh
+say "S1 at 10 m/s: the animated GIF (scripts/gif_s1.sh)"
+GALLOP="$GALLOP" scripts/gif_s1.sh
 rm -rf "$tmp"
 say "done in $(( $(date +%s) - start )) s"
 echo "make paper took $(( $(date +%s) - start )) s"
