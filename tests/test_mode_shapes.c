@@ -56,6 +56,7 @@ Test(mode_shapes, rayleigh_quotient_and_normalization)
   cr_assert_not_null(fgets(line, sizeof line, in));
   cr_assert_eq(strncmp(line, MODE_SHAPES_HEADER, strlen(MODE_SHAPES_HEADER)), 0);
   int modes_seen = 0, tie_cases = 0;
+  double worst_rq = 0.0;
   for (int k = 0; k < NMODES; k++) {
     double fhz = NAN, vmax = 0.0;
     double complex first = 0.0;
@@ -122,11 +123,13 @@ Test(mode_shapes, rayleigh_quotient_and_normalization)
         if (i >= 0) den += s->node_mass[n] * creal(conj(phi[i]) * phi[i]);
       }
     const double f_rq = sqrt(creal(num) / den) / (2.0 * M_PI);
-    cr_expect(fabs(f_rq / fhz - 1.0) < 1e-8, "%s: Rayleigh quotient %.12g Hz vs written %.12g Hz", type, f_rq, fhz);
+    cr_expect(fabs(f_rq / fhz - 1.0) < 1e-10, "%s: Rayleigh quotient %.12g Hz vs written %.12g Hz", type, f_rq, fhz);
+    worst_rq = fmax(worst_rq, fabs(f_rq / fhz - 1.0));
     modes_seen++;
   }
   cr_expect_eq(modes_seen, NMODES);
-  printf("mode_shapes: %d modes, %d with tied largest translations\n", modes_seen, tie_cases);
+  printf("mode_shapes: %d modes, %d with tied largest translations, Rayleigh quotient within %.2e\n", modes_seen,
+         tie_cases, worst_rq);
   fclose(in);
   free(buf);
   free(phi);

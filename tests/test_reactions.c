@@ -79,8 +79,11 @@ Test(reactions, still_air_weight_and_horizontal_tension)
   cr_expect(fabs(v1 - v2) < 1e-9 * weight, "a level span shares its weight equally: %.12g vs %.12g", v1, v2);
   /* the ends pull inward along the chord (x), by H */
   cr_expect(R[0] < 0.0 && R[6] > 0.0);
-  cr_expect(fabs(h1 / sm.m->H - 1.0) < 2e-3, "horizontal %.9g vs H %.9g", h1, sm.m->H);
-  cr_expect(fabs(h2 / sm.m->H - 1.0) < 2e-3, "horizontal %.9g vs H %.9g", h2, sm.m->H);
+  /* H is the catenary's; the beam's bending stiffness and the discretization move it a little */
+  cr_expect(fabs(h1 / sm.m->H - 1.0) < 1e-4, "horizontal %.9g vs H %.9g", h1, sm.m->H);
+  cr_expect(fabs(h2 / sm.m->H - 1.0) < 1e-4, "horizontal %.9g vs H %.9g", h2, sm.m->H);
+  printf("reactions.still_air: vertical %.3e relative to the weight, horizontal %.3e relative to H\n",
+         (v1 + v2) / weight - 1.0, h1 / sm.m->H - 1.0);
   reactions_free(&r);
   tu_free(&sm);
 }
@@ -98,10 +101,14 @@ Test(reactions, wind_static_global_equilibrium)
   external_resultant(sm.s, sm.q, NULL, 10.0, Fe, Me);
   const double weight = fabs(Fe[2]), arm = sm.m->span;
   cr_assert(fabs(Fe[1]) > 0.05 * weight, "the wind loads the span: drag %.6g N", Fe[1]);
+  double ef = 0.0, em = 0.0;
   for (int k = 0; k < 3; k++) {
-    cr_expect(fabs(Fr[k] + Fe[k]) < 1e-8 * weight, "force %d: reactions %.12g, loads %.12g", k, Fr[k], Fe[k]);
-    cr_expect(fabs(Mr[k] + Me[k]) < 1e-8 * weight * arm, "moment %d: reactions %.12g, loads %.12g", k, Mr[k], Me[k]);
+    ef = fmax(ef, fabs(Fr[k] + Fe[k]) / weight);
+    em = fmax(em, fabs(Mr[k] + Me[k]) / (weight * arm));
+    cr_expect(fabs(Fr[k] + Fe[k]) < 1e-10 * weight, "force %d: reactions %.12g, loads %.12g", k, Fr[k], Fe[k]);
+    cr_expect(fabs(Mr[k] + Me[k]) < 1e-10 * weight * arm, "moment %d: reactions %.12g, loads %.12g", k, Mr[k], Me[k]);
   }
+  printf("reactions.wind_static: force imbalance %.3e of the weight, moment %.3e of weight x span\n", ef, em);
   reactions_free(&r);
   tu_free(&sm);
 }
