@@ -35,6 +35,11 @@ int out_run_open(out_run *o, gallop_system *s, double W, double duration, const 
   o->argc = argc;
   o->argv = argv;
   o->settle = isnan(paths->settle) ? 0.5 * duration : paths->settle;
+  if (paths->envelope && o->settle > duration) {
+    fprintf(stderr, "gallop run: --settle %g s is after the end of the run (--duration %g s)\n", o->settle, duration);
+    o->paths.envelope = NULL;   /* nothing to report at the close */
+    return 1;
+  }
   const int n = s->nnodes;
   if (reactions_init(&o->rx, s) || reactions_peaks_init(&o->pk, o->rx.nsup) ||
       reactions_peaks_init(&o->pk_settled, o->rx.nsup))
