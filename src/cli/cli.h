@@ -20,7 +20,13 @@ int cmd_run(int argc, char **argv);
 int cmd_compare(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
 
-/* Read a model or print the reader's message and return NULL. */
+/* Remove every `--set KEY=VALUE` (and `--set=KEY=VALUE`) from argv, keeping
+ * them for cli_read_model, so that every command takes them.  0, or 2 after
+ * a usage message. */
+int cli_take_sets(int *argc, char **argv);
+
+/* Read a model, with the --set overrides, or print the reader's message and
+ * return NULL. */
 gallop_model *cli_read_model(const char *path);
 
 /* Open FILE for CSV output and write FILE.meta recording the command line,

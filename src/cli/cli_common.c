@@ -12,10 +12,38 @@
 
 #include <sundials/sundials_version.h>
 
+/* The --set overrides of this invocation (argv strings, in order). */
+static const char **set_list;
+static int set_count;
+
+int cli_take_sets(int *argc, char **argv)
+{
+  int out = 0;
+  set_list = malloc(sizeof *set_list * (size_t)(*argc > 0 ? *argc : 1));
+  if (!set_list) { fprintf(stderr, "gallop: out of memory\n"); return 1; }
+  set_count = 0;
+  for (int i = 0; i < *argc; i++) {
+    if (!strcmp(argv[i], "--set")) {
+      if (i + 1 >= *argc) {
+        fprintf(stderr, "gallop: option --set needs a value KEY=VALUE (e.g. --set ice.angle=30)\n");
+        return 2;
+      }
+      set_list[set_count++] = argv[++i];
+    } else if (!strncmp(argv[i], "--set=", 6)) {
+      set_list[set_count++] = argv[i] + 6;
+    } else {
+      argv[out++] = argv[i];
+    }
+  }
+  argv[out] = NULL;
+  *argc = out;
+  return 0;
+}
+
 gallop_model *cli_read_model(const char *path)
 {
   char err[1024];
-  gallop_model *m = model_read(path, err, sizeof err);
+  gallop_model *m = model_read_set(path, set_list, set_count, err, sizeof err);
   if (!m) fprintf(stderr, "gallop: %s\n", err);
   return m;
 }
@@ -39,7 +67,13 @@ FILE *cli_csv_open(const char *path, const char *header, int argc, char **argv)
     strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", gmtime(&now));
     fprintf(g, "file = %s\ncommand =", path);
     for (int i = 0; i < argc; i++) fprintf(g, " %s", argv[i]);
-    fprintf(g, "\nwritten = %s\nsundials = %s\n", when, ver);
+    fprintf(g, "\n");
+    if (set_count) {
+      fprintf(g, "overrides =");
+      for (int i = 0; i < set_count; i++) fprintf(g, " --set %s", set_list[i]);
+      fprintf(g, "\n");
+    }
+    fprintf(g, "written = %s\nsundials = %s\n", when, ver);
     fclose(g);
   }
   return f;

@@ -76,11 +76,16 @@ static const char usage[] =
   "      --ice-angle DEG       override the model's ice angle\n"
   "  help                    this text\n"
   "\n"
+  "Every command takes --set KEY=VALUE (repeatable): override one model-file key,\n"
+  "validated as if written in the file, e.g. --set ice.angle=30 --set cable.elements=64\n"
+  "\n"
   "Output: summaries as `name = value unit` lines on stdout; CSV files with one\n"
   "header line and a FILE.meta beside them. See docs/cli.md.\n";
 
 int main(int argc, char **argv)
 {
+  const int rc = cli_take_sets(&argc, argv);
+  if (rc) return rc;
   if (argc < 2 || !strcmp(argv[1], "help") || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
     fputs(usage, stdout);
     return argc < 2 ? 2 : 0;

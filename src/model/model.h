@@ -81,6 +81,11 @@ typedef struct {
 /* Read, validate and mesh.  NULL on error, with the message in err. */
 gallop_model *model_read(const char *path, char *err, size_t errlen);
 
+/* The same, with the nsets overrides "key=value" (model_set.h) applied to
+ * the file's settings before anything is validated. */
+gallop_model *model_read_set(const char *path, const char *const *sets, int nsets,
+                             char *err, size_t errlen);
+
 void model_free(gallop_model *m);
 
 /* Reference length attributed to each node (half of every element touching

@@ -51,7 +51,10 @@ int mk_error(mk_ctx *c, const config_setting_t *s, const char *key,
   if (!c->err || c->errlen == 0) return -1;
   char file[4096];
   setting_file(c, s, file, sizeof file);
-  int n = snprintf(c->err, c->errlen, "%s:%d: key '%s': ", file, setting_line(s), key);
+  /* A setting that --set created has no line in the file. */
+  const int from_set = s && !config_setting_is_root(s) && config_setting_source_line(s) == 0;
+  int n = from_set ? snprintf(c->err, c->errlen, "%s: --set: key '%s': ", c->path, key)
+                   : snprintf(c->err, c->errlen, "%s:%d: key '%s': ", file, setting_line(s), key);
   if (n >= 0 && (size_t)n < c->errlen) {
     va_list ap;
     va_start(ap, fmt);
@@ -229,10 +232,11 @@ int mk_vector(mk_ctx *c, const config_setting_t *g, const char *gpath,
 /* A small scanner of libconfig's lexical structure: comments (#, //,
  * C-style), strings with escapes, names, numbers.  Only decimal and hex
  * integer literals without an L suffix are checked. */
-int mk_scan_integer_overflow(mk_ctx *c)
+/* The scan of mk_scan_integer_overflow over any stream; `where` names it
+ * in the message ("FILE:LINE" for the model file, "--set KEY" for an
+ * override, where line numbers mean nothing). */
+static int scan_integer_overflow(mk_ctx *c, FILE *f, const char *where, int with_line)
 {
-  FILE *f = fopen(c->path, "rb");
-  if (!f) return 0; /* libconfig has already read it; nothing to add */
   int line = 1, ch = fgetc(f);
   while (ch != EOF) {
     if (ch == '\n') { line++; ch = fgetc(f); continue; }
@@ -295,10 +299,13 @@ int mk_scan_integer_overflow(mk_ctx *c)
         fclose(f);
         if (!c->failed) {
           c->failed = 1;
+          char loc[4200];
+          if (with_line) snprintf(loc, sizeof loc, "%s:%d", where, line);
+          else snprintf(loc, sizeof loc, "%s", where);
           snprintf(c->err, c->errlen,
-                   "%s:%d: integer %s does not fit in 32 bits and libconfig would "
+                   "%s: integer %s does not fit in 32 bits and libconfig would "
                    "silently wrap it around: write it as a float (%s.0 or in e-notation)",
-                   c->path, line, tok, tok);
+                   loc, tok, tok);
         }
         return -1;
       }
@@ -308,4 +315,19 @@ int mk_scan_integer_overflow(mk_ctx *c)
   }
   fclose(f);
   return 0;
+}
+
+int mk_scan_integer_overflow(mk_ctx *c)
+{
+  FILE *f = fopen(c->path, "rb");
+  if (!f) return 0; /* libconfig has already read it; nothing to add */
+  return scan_integer_overflow(c, f, c->path, 1);
+}
+
+int mk_scan_integer_overflow_text(mk_ctx *c, const char *text, const char *where)
+{
+  if (!text[0]) return 0;
+  FILE *f = fmemopen((void *)text, strlen(text), "r");
+  if (!f) return 0;
+  return scan_integer_overflow(c, f, where, 0);
 }

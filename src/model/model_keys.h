@@ -73,5 +73,8 @@ int mk_vector(mk_ctx *c, const config_setting_t *g, const char *gpath,
  * in 32 bits: libconfig 1.5 wraps them around silently (29700000000 reads
  * as -364771072).  Returns 0 when none, -1 with the message otherwise. */
 int mk_scan_integer_overflow(mk_ctx *c);
+/* The same check on a value given as text (a --set override); `where`
+ * names it in the message. */
+int mk_scan_integer_overflow_text(mk_ctx *c, const char *text, const char *where);
 
 #endif

@@ -21,6 +21,7 @@
 #include "core/so3.h"
 #include "model/model_geometry.h"
 #include "model/model_keys.h"
+#include "model/model_set.h"
 
 /* Above these a value is taken for a unit mistake. */
 #define MASS_MAX 1000.0      /* kg/m    */
@@ -322,6 +323,12 @@ static int read_model(mk_ctx *c, const config_setting_t *root, gallop_model *m)
 
 gallop_model *model_read(const char *path, char *err, size_t errlen)
 {
+  return model_read_set(path, NULL, 0, err, errlen);
+}
+
+gallop_model *model_read_set(const char *path, const char *const *sets, int nsets,
+                             char *err, size_t errlen)
+{
   char dummy[8];
   if (!err || errlen == 0) err = dummy, errlen = sizeof dummy;
   err[0] = '\0';
@@ -353,7 +360,7 @@ gallop_model *model_read(const char *path, char *err, size_t errlen)
     config_destroy(&cfg);
     return NULL;
   }
-  if (mk_scan_integer_overflow(&c) < 0) {
+  if (mk_scan_integer_overflow(&c) < 0 || model_set_apply(&c, &cfg, sets, nsets) < 0) {
     config_destroy(&cfg);
     return NULL;
   }
