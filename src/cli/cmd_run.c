@@ -9,6 +9,9 @@
  *         keeps its history.
  *   stdout `name = value unit` lines: the set-up (integrator, equations,
  *         damping, perturbation, tolerances) and the solver statistics.
+ *   --stations, --forces, --fields, --envelope, --vtk: out_stations.h and
+ *         out_run.h, fed by the same output callback; the summary's tension
+ *         and support-reaction extremes come from out_run.h too.
  *
  * Start: the still-air equilibrium (where the model's Rayleigh damping is
  * fitted), continued to W (stability.h), plus the real motion at t = 0 of
