@@ -32,7 +32,7 @@ int loads_consistent_arc(const gallop_model *m, int e, double t1[3], double t2[3
   return 0;
 }
 
-void loads_consistent_gravity(const gallop_system *s, double lambda, double *r)
+void loads_consistent_gravity(const gallop_system *s, const int *eq, double lambda, double *r)
 {
   const gallop_model *m = s->model;
   if (m->mass == 0.0) return;
@@ -47,7 +47,7 @@ void loads_consistent_gravity(const gallop_system *s, double lambda, double *r)
     for (int a = 0; a < 2; a++) {
       const double sg = a == 0 ? 1.0 : -1.0;   /* M_2 = -M_1 */
       for (int k = 0; k < 3; k++) {
-        const int row = s->eq[6 * nd[a] + 3 + k];
+        const int row = eq[6 * nd[a] + 3 + k];
         if (row >= 0) r[row] -= sg * c * M[k];
       }
     }

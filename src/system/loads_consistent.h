@@ -39,7 +39,8 @@
 int loads_consistent_arc(const gallop_model *m, int e, double t1[3], double t2[3]);
 
 /* r -= lambda (M_1, M_2), with d = d0, at the rotational rows of every beam
- * element's nodes. */
-void loads_consistent_gravity(const gallop_system *s, double lambda, double *r);
+ * element's nodes; eq maps node DOFs to rows (s->eq, or the identity for
+ * nodal forces), -1 = restrained. */
+void loads_consistent_gravity(const gallop_system *s, const int *eq, double lambda, double *r);
 
 #endif
