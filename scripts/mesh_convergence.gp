@@ -11,7 +11,6 @@ set key top right
 set logscale x 2
 set xrange [12:160]
 set xlabel "beam elements"
-abs(x) = x < 0 ? -x : x
 fam(s, c) = (strcol(1) eq s) ? abs(column(c)) : 1/0
 set multiplot layout 2,2 title "S1: error against the converged clamped mesh (uniform curved, 512 elements)"
 set logscale y

@@ -7,7 +7,9 @@
 # modes), the linear onset and restabilization over 0-30 m/s (gallop onset).
 # Families: uniform curved, graded curved (cable.grading), uniform
 # straight (the paper's element), and the converged reference: uniform curved
-# on REF_N elements (default 512).  Writes OUTDIR/mesh_convergence.csv
+# on REF_N elements (default 512; 0 skips it).  The uniform straight mesh is
+# run on 16 elements only: its onset on 64 (dense eigensolves) takes many
+# minutes.  Writes OUTDIR/mesh_convergence.csv
 # (errors against the reference in mesh_convergence_errors.csv) and draws
 # OUTDIR/mesh_convergence.png with scripts/mesh_convergence.gp.
 set -euo pipefail
@@ -54,18 +56,27 @@ measure() {  # F N H R E
   echo "$row"
 }
 
+# The meshes (override to run a part; APPEND=1 adds the rows to an existing
+# CSV instead of starting it, e.g. to finish an interrupted study).
+UNIFORM=${UNIFORM-"16 32 64"}
+GRADED=${GRADED-"16:2:0 16:2:2 20:1:2 24:2:2 24:1:2"}   # elements:end_length:ratio (0: grow to midspan)
+STRAIGHT=${STRAIGHT-"16"}
 csv="$out/mesh_convergence.csv"
+rm -f "$csv.part"
 {
-  echo "family,elements,end_length_m,grading_ratio,element,end_element_m,swing10_deg,twist10_deg,swing25_deg,twist25_deg,f_oop1_hz,f_ipa1_hz,f_ips1_hz,f_oop2_hz,f_oop3_hz,f_ips2_hz,onset_ms,restabilization_ms"
-  say "reference: uniform curved, $REF_N elements"; measure reference "$REF_N" 0 0 curved
-  for n in 16 32 64; do say "uniform curved, $n elements"; measure uniform-curved "$n" 0 0 curved; done
-  # grown to midspan (ratio 0), and grown by 2 to a uniform interior
-  for g in "16 2 0" "16 2 2" "20 1 2" "24 2 2" "24 1 2"; do
-    set -- $g
-    say "graded curved, $1 elements, end $2 m, ratio $3"; measure graded-curved "$1" "$2" "$3" curved
+  [ "${APPEND:-0}" = 1 ] || echo "family,elements,end_length_m,grading_ratio,element,end_element_m,swing10_deg,twist10_deg,swing25_deg,twist25_deg,f_oop1_hz,f_ipa1_hz,f_ips1_hz,f_oop2_hz,f_oop3_hz,f_ips2_hz,onset_ms,restabilization_ms"
+  if [ "$REF_N" != 0 ]; then
+    say "reference: uniform curved, $REF_N elements"; measure reference "$REF_N" 0 0 curved
+  fi
+  for n in $UNIFORM; do say "uniform curved, $n elements"; measure uniform-curved "$n" 0 0 curved; done
+  for g in $GRADED; do
+    IFS=: read -r n h r <<< "$g"
+    say "graded curved, $n elements, end $h m, ratio $r"; measure graded-curved "$n" "$h" "$r" curved
   done
-  for n in 16 64; do say "uniform straight, $n elements"; measure uniform-straight "$n" 0 0 straight; done
-} > "$csv"
+  for n in $STRAIGHT; do say "uniform straight, $n elements"; measure uniform-straight "$n" 0 0 straight; done
+} >> "$csv.part"
+if [ "${APPEND:-0}" = 1 ]; then cat "$csv.part" >> "$csv"; else mv "$csv.part" "$csv"; fi
+rm -f "$csv.part"
 
 # Errors against the reference row: relative (%) for swings, frequencies and
 # speeds, absolute (deg) for twists.

@@ -47,11 +47,11 @@ Test(mesh_grading, given_ratio_grows_to_a_uniform_interior)
   const int n = m->nelem;
   double len[64];
   for (int e = 0; e < n; e++) len[e] = m->X[3 * (e + 1)] - m->X[3 * e];
-  cr_expect_float_eq(len[0], 1.0, 1e-9);
-  for (int e = 1; e < 4; e++) cr_expect_float_eq(len[e], 2.0 * len[e - 1], 1e-9, "element %d", e);
-  /* 1 + 2 + 4 + 8 at each end, then 16 equal elements */
-  for (int e = 4; e < n - 4; e++)
-    cr_expect_float_eq(len[e], (m->span - 30.0) / 16.0, 1e-9, "interior element %d: %.12g m", e, len[e]);
+  cr_expect_float_eq(len[0], 2.0, 1e-9);
+  for (int e = 1; e < 3; e++) cr_expect_float_eq(len[e], 2.0 * len[e - 1], 1e-9, "element %d", e);
+  /* 2 + 4 + 8 at each end, then 18 equal elements (16 m would exceed them) */
+  for (int e = 3; e < n - 3; e++)
+    cr_expect_float_eq(len[e], (m->span - 28.0) / 18.0, 1e-9, "interior element %d: %.12g m", e, len[e]);
   model_free(m);
 }
 
@@ -175,7 +175,7 @@ static void errors_of(const mesh_answers *a, const mesh_answers *r, double e[3])
 }
 
 /* The targets of the issue on the recommended mesh (S1_graded24.cfg: 24
- * elements, end elements 1 m, ratio 2), against the converged clamped mesh
+ * elements, end elements 2 m, ratio 2), against the converged clamped mesh
  * computed here, once, on 512 uniform elements: swing within 0.5 % and twist
  * within 0.3 deg at 10 and 25 m/s, the six lowest frequencies within 0.3 %.
  * The paper's mesh (S1.cfg, 16 uniform) misses all three, so the test can
