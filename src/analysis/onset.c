@@ -163,7 +163,7 @@ int onset_find(stability_ctx *c, const onset_options *o, onset_result *res)
 
 void onset_set_ice_angle(gallop_model *m, double angle_deg)
 {
-  const double delta = (angle_deg - m->ice_angle) * M_PI / 180.0;
+  const double delta = angle_deg - m->ice_angle;
   if (delta == 0.0) return;
   double *t = malloc(3 * (size_t)m->nnodes * sizeof *t);
   if (!t) return;
@@ -171,20 +171,11 @@ void onset_set_ice_angle(gallop_model *m, double angle_deg)
                         m->gravity[2] * m->gravity[2]);
   if (m->is_cable) mesh_cable_tangents(m, m->mass * g, t);
   else if (mesh_chord_tangents(m->nnodes, m->nelem, m->X, m->elem, t) < 0) { free(t); return; }
-  const double cd = cos(delta), sd = sin(delta);
+  /* the reader's rotation (mesh_ice_axis), applied to the current axis,
+   * which is normal to the tangent already */
   for (int i = 0; i < m->nnodes; i++) {
-    const double *ti = t + 3 * i;
-    double *a = m->A0 + 3 * i;
-    const double ta = ti[0] * a[0] + ti[1] * a[1] + ti[2] * a[2];
-    const double txa[3] = { ti[1] * a[2] - ti[2] * a[1], ti[2] * a[0] - ti[0] * a[2],
-                            ti[0] * a[1] - ti[1] * a[0] };
-    double r[3], nr = 0.0;
-    for (int k = 0; k < 3; k++) {   /* Rodrigues */
-      r[k] = cd * a[k] + sd * txa[k] + (1.0 - cd) * ta * ti[k];
-      nr += r[k] * r[k];
-    }
-    nr = sqrt(nr);
-    for (int k = 0; k < 3; k++) a[k] = r[k] / nr;
+    double r[3];
+    if (!mesh_ice_axis(t + 3 * i, m->A0 + 3 * i, delta, r)) memcpy(m->A0 + 3 * i, r, sizeof r);
   }
   m->ice_angle = angle_deg;
   free(t);

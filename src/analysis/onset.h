@@ -69,7 +69,8 @@ int onset_find(stability_ctx *c, const onset_options *o, onset_result *res);
 void onset_result_free(onset_result *res);
 
 /* Rotate the model's ice angle to angle_deg: model->ice_angle and every
- * reference ice axis A0 (Rodrigues about the nodal tangent by the change). */
+ * reference ice axis A0, rotated by the change about the nodal tangent with
+ * mesh_ice_axis, the routine that made them. */
 void onset_set_ice_angle(gallop_model *m, double angle_deg);
 
 typedef struct {
