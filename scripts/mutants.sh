@@ -1,0 +1,55 @@
+#!/bin/sh
+# mutants.sh -- the mutation study of docs/verification.md (issue 16).
+#
+# Copies the committed tree (HEAD) to a scratch directory, builds the test
+# binary, then for each mutant below: applies it (one sed substitution that
+# must change exactly one line), rebuilds, runs the whole suite, lists the
+# tests that failed and puts the file back.  The working tree is not
+# touched.  "old" counts the failing tests outside the suites added by
+# issue 16 (torsion, rayleigh_eccentric), i.e. the suite before them; "new"
+# those inside.  A mutant is killed when at least one test fails.
+#
+#   scripts/mutants.sh [JOBS]      about 1 min per mutant on 2 cores
+set -eu
+JOBS=${1:-2}
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+WORK=$(mktemp -d /tmp/gallop_mutants_XXXXXX)
+trap 'rm -rf "$WORK"' EXIT
+(cd "$ROOT" && git archive HEAD) | tar -x -C "$WORK"
+cd "$WORK"
+make -s -j"$JOBS" build/test_gallop >/dev/null
+
+# id | file | sed expression | what it breaks
+MUTANTS='M1|src/system/ode_rotary.c|s/o->inertia\[kr\] = rotary_inertia \* s->trib\[a\]/o->inertia[kr] = 2.0 * rotary_inertia * s->trib[a]/|lumped rotary inertia doubled
+M2|src/system/system_damping.c|s/const gallop_params p = { 0.0, 1.0 };/const gallop_params p = { 0.0, 0.0 };/|Rayleigh K0 assembled at lambda = 0
+M3|src/model/mesh_frames.c|s/A0\[k\] = ca \* p\[k\] + sa \* q\[k\]/A0[k] = ca * p[k] - sa * q[k]/|sense of the ice angle reversed
+M4|src/elements/eccentricity.c|s/const double c = len \* mass \* ecc;/const double c = 0.5 * len * mass * ecc;/|eccentricity torque and its tangent halved
+M5|src/analysis/modes.c|s/jrot > 0 ? jrot \* s->trib\[i\]/jrot > 0 ? jrot/|classifier torsional weight without the tributary length
+M6|src/analysis/dynamics.c|s/o->rtol = 1e-6;/o->rtol = 1e-4;/|default relative tolerance 100x looser
+M7|src/system/system_damping.c|s/s->ray_a \* s->node_mass\[i\]/0.5 * s->ray_a * s->node_mass[i]/|Rayleigh mass term halved'
+
+printf '| mutant | change | failing tests (old suite) | failing tests (issue-16 tests) | killed before / after |\n'
+printf '| --- | --- | --- | --- | --- |\n'
+echo "$MUTANTS" | while IFS='|' read -r id file expr what; do
+  cp "$file" "$file.orig"
+  sed "$expr" "$file.orig" > "$file"
+  n=$(diff "$file.orig" "$file" | grep -c '^>' || true)
+  if [ "$n" -ne 1 ]; then
+    echo "$id: the substitution changed $n lines of $file (expected 1)" >&2
+    mv "$file.orig" "$file"; exit 1
+  fi
+  if make -s -j"$JOBS" build/test_gallop >/dev/null 2>&1; then
+    build/test_gallop --jobs "$JOBS" > out.txt 2>&1 || true
+    fails=$(grep -E '^\[FAIL\]' out.txt | sed 's/^\[FAIL\] \([^:]*::[^:]*\):.*/\1/' | sort -u)
+    old=$(printf '%s\n' "$fails" | grep -v -E '^(torsion|rayleigh_eccentric)::' | grep -c . || true)
+    new=$(printf '%s\n' "$fails" | grep -E '^(torsion|rayleigh_eccentric)::' | grep -c . || true)
+    before=$([ "$old" -gt 0 ] && echo killed || echo survived)
+    after=$([ $((old + new)) -gt 0 ] && echo killed || echo survived)
+    printf '| %s | %s | %s | %s | %s / %s |\n' "$id" "$what" "$old" "$new" "$before" "$after"
+    printf '%s\n' "$fails" | sed "s/^/    $id: /" >&2
+  else
+    printf '| %s | %s | build failed | | |\n' "$id" "$what"
+  fi
+  mv "$file.orig" "$file"
+  touch "$file"   # older than the mutant's object otherwise: make would keep it
+done
