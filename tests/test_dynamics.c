@@ -260,7 +260,7 @@ static void free_vibration(const char *path, const char *mode, double amp, doubl
   tu_solve(path, 0.0, sm);
   char err[256];
   double *dq = malloc((size_t)sm->s->nq * sizeof *dq);
-  cr_assert_eq(dyn_mode_shape(sm->s, sm->q, mode, amp, dq, err, sizeof err), 0, "%s", err);
+  cr_assert_eq(dyn_sine_shape(sm->s, sm->q, mode, amp, dq, err, sizeof err), 0, "%s", err);
   cr_assert_eq(dyn_problem_init(p, sm->s, 0.0, 0.0, sm->q, dq, NULL, err, sizeof err), 0, "%s", err);
   free(dq);
   memset(hs, 0, sizeof *hs);
@@ -322,7 +322,7 @@ static void check_period(const char *mode, int col, double duration, double f_ir
 static double irvine_oop1(const gallop_model *m) { return irvine_out_of_plane_hz(1, m->span, m->H, m->mass); }
 static double irvine_anti1(const gallop_model *m) { return irvine_antisymmetric_hz(1, m->span, m->H, m->mass); }
 
-/* Geometric start (dyn_mode_shape, at rest): y at the quarter span. */
+/* Geometric start (dyn_sine_shape, at rest): y at the quarter span. */
 Test(dynamics, out_of_plane_period_matches_modes_and_irvine, .timeout = 120)
 {
   check_period("out-of-plane-1", 0, 45.0, irvine_oop1);
@@ -662,7 +662,7 @@ Test(dynamics, failure_reports_time_and_keeps_rows)
   tu_solve("models/benchmark/benchmark.cfg", 0.0, &sm);
   char err[256];
   double *dq = malloc((size_t)sm.s->nq * sizeof *dq);
-  cr_assert_eq(dyn_mode_shape(sm.s, sm.q, "out-of-plane-1", 0.01, dq, err, sizeof err), 0, "%s", err);
+  cr_assert_eq(dyn_sine_shape(sm.s, sm.q, "out-of-plane-1", 0.01, dq, err, sizeof err), 0, "%s", err);
   cr_assert_eq(dyn_problem_init(&p, sm.s, 0.0, 0.0, sm.q, dq, NULL, err, sizeof err), 0, "%s", err);
   free(dq);
   memset(&hs, 0, sizeof hs);

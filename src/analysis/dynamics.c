@@ -126,40 +126,13 @@ int dyn_problem_init(dyn_problem *p, gallop_system *s, double W, double rotary_i
   return 0;
 }
 
-/* Dense LU with partial pivoting: solve A x = b in place (A n x n row-major,
- * b overwritten by x).  Returns 0, or 1 if A is singular. */
-static int dense_solve(int n, double *A, double *b)
-{
-  for (int k = 0; k < n; k++) {
-    int piv = k;
-    for (int i = k + 1; i < n; i++)
-      if (fabs(A[(size_t)i * n + k]) > fabs(A[(size_t)piv * n + k])) piv = i;
-    if (A[(size_t)piv * n + k] == 0.0) return 1;
-    if (piv != k) {
-      for (int j = 0; j < n; j++) {
-        const double t = A[(size_t)k * n + j];
-        A[(size_t)k * n + j] = A[(size_t)piv * n + j];
-        A[(size_t)piv * n + j] = t;
-      }
-      const double t = b[k]; b[k] = b[piv]; b[piv] = t;
-    }
-    for (int i = k + 1; i < n; i++) {
-      const double l = A[(size_t)i * n + k] / A[(size_t)k * n + k];
-      if (l == 0.0) continue;
-      for (int j = k; j < n; j++) A[(size_t)i * n + j] -= l * A[(size_t)k * n + j];
-      b[i] -= l * b[k];
-    }
-  }
-  for (int k = n - 1; k >= 0; k--) {
-    for (int j = k + 1; j < n; j++) b[k] -= A[(size_t)k * n + j] * b[j];
-    b[k] /= A[(size_t)k * n + k];
-  }
-  return 0;
-}
+/* LAPACK: solve A x = b by LU with partial pivoting (A column-major). */
+extern void dgesv_(const int *n, const int *nrhs, double *a, const int *lda, int *ipiv, double *b,
+                   const int *ldb, int *info);
 
 /* Rotations in equilibrium with the (displaced) translations at rest:
  * F_rot(q; W) = 0 for the rotational part of q, Newton on the dense
- * rotational block of K.  Used for the ODE start, so that a translational
+ * rotational block of K (LAPACK dgesv).  Used for the ODE start, so that a translational
  * perturbation does not also start the fast rotational oscillations that a
  * small rotary inertia makes (the DAE start does the same with IDACalcIC).
  * Returns 0 on convergence. */
@@ -170,8 +143,9 @@ static int equilibrate_rotations(gallop_system *s, double *q, double W)
   int *ri = malloc((size_t)nr * sizeof *ri), *pos = malloc((size_t)nq * sizeof *pos);
   double *F = malloc((size_t)nq * sizeof *F), *K = malloc((size_t)s->nnz * sizeof *K);
   double *A = malloc((size_t)nr * nr * sizeof *A), *b = malloc((size_t)nr * sizeof *b);
+  int *ipiv = malloc((size_t)nr * sizeof *ipiv);
   int rc = 1;
-  if (!ri || !pos || !F || !K || !A || !b) goto done;
+  if (!ri || !pos || !F || !K || !A || !b || !ipiv) goto done;
   for (int i = 0, k = 0; i < nq; i++) {
     pos[i] = s->is_trans[i] ? -1 : k;
     if (!s->is_trans[i]) ri[k++] = i;
@@ -185,11 +159,14 @@ static int equilibrate_rotations(gallop_system *s, double *q, double W)
       if (pos[j] < 0) continue;
       for (sunindextype t = s->colptr[j]; t < s->colptr[j + 1]; t++) {
         const int r = pos[s->rowind[t]];
-        if (r >= 0) A[(size_t)r * nr + pos[j]] = K[t];
+        if (r >= 0) A[(size_t)pos[j] * nr + r] = K[t];   /* column-major */
       }
     }
     for (int k = 0; k < nr; k++) b[k] = -F[ri[k]];
-    if (dense_solve(nr, A, b)) goto done;
+    const int one = 1;
+    int info;
+    dgesv_(&nr, &one, A, &nr, ipiv, b, &nr, &info);
+    if (info != 0) goto done;   /* < 0: a bad argument; > 0: singular block */
     step = 0.0;
     for (int k = 0; k < nr; k++) {
       q[ri[k]] += b[k];
@@ -198,7 +175,7 @@ static int equilibrate_rotations(gallop_system *s, double *q, double W)
   }
   rc = step < 1e-9 ? 0 : 1;
 done:
-  free(ri); free(pos); free(F); free(K); free(A); free(b);
+  free(ri); free(pos); free(F); free(K); free(A); free(b); free(ipiv);
   return rc;
 }
 
@@ -214,7 +191,7 @@ static int mode_index(const char *name, const char *family, int *n)
   return 1;
 }
 
-int dyn_mode_shape(const gallop_system *s, const double *q, const char *name, double amp,
+int dyn_sine_shape(const gallop_system *s, const double *q, const char *name, double amp,
                    double *dq, char *err, size_t errlen)
 {
   const gallop_model *m = s->model;

@@ -64,18 +64,21 @@ int dyn_problem_init(dyn_problem *p, gallop_system *s, double W, double rotary_i
 void dyn_problem_free(dyn_problem *p);
 
 /*
- * A displacement shape named like a mode, scaled so that the largest nodal
- * displacement is amp (m), into dq (nq).  GEOMETRIC FALLBACK (the eigenmodes
- * of src/analysis/modes.h are not used here): with s = x/l along the span,
- *   out-of-plane-N              sin(N pi s) along the global y axis;
- *   in-plane-antisymmetric-N    sin(2 N pi s) along the in-plane normal of
- *                               the static shape (e_y x tangent);
- *   in-plane-symmetric-N        sin((2N - 1) pi s) along that normal (only an
+ * A sine displacement shape named like a mode (not an eigenmode: those are
+ * modes_initial_motion's, src/analysis/modes.h), scaled so that the largest
+ * nodal displacement is amp (m), into dq (nq).  With s = x/l along the chord
+ * of the static shape q, b the unit normal of the static cable plane (chord
+ * and the node farthest from it; chord and gravity for a straight cable),
+ * oriented towards +y when it is mostly along y, and t the nodal tangent:
+ *   out-of-plane-N              sin(N pi s) along b;
+ *   in-plane-antisymmetric-N    sin(2 N pi s) along t x b, the in-plane
+ *                               normal of the static shape;
+ *   in-plane-symmetric-N        sin((2N - 1) pi s) along t x b (only an
  *                               approximation of the symmetric in-plane
  *                               modes, which stretch the cable).
  * Returns 0, or nonzero for an unknown name (message in err).
  */
-int dyn_mode_shape(const gallop_system *s, const double *q, const char *name, double amp,
+int dyn_sine_shape(const gallop_system *s, const double *q, const char *name, double amp,
                    double *dq, char *err, size_t errlen);
 
 /* ---- options and statistics shared by all back-ends ---------------------- */

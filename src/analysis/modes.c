@@ -15,21 +15,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/so3.h"
 #include "modes_arpack.h"
 
 extern void dggev_(const char *jobvl, const char *jobvr, const int *n, double *a, const int *lda,
                    double *b, const int *ldb, double *alphar, double *alphai, double *beta,
                    double *vl, const int *ldvl, double *vr, const int *ldvr, double *work,
                    const int *lwork, int *info);
-
-static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-static double norm3(const double *a) { return sqrt(dot3(a, a)); }
-static void cross3(const double *a, const double *b, double *c)
-{
-  c[0] = a[1] * b[2] - a[2] * b[1];
-  c[1] = a[2] * b[0] - a[0] * b[2];
-  c[2] = a[0] * b[1] - a[1] * b[0];
-}
 
 /* The classification frame at state q: chord c, in-plane normal n, o = c x n. */
 static void mode_frame(const gallop_system *s, const double *q, double c[3], double nrm[3], double o[3])
@@ -40,7 +32,7 @@ static void mode_frame(const gallop_system *s, const double *q, double c[3], dou
   system_node_state(s, q, 0, x0, R);
   system_node_state(s, q, N - 1, xN, R);
   for (int k = 0; k < 3; k++) c[k] = xN[k] - x0[k];
-  double L = norm3(c);
+  double L = vec3_norm(c);
   if (!(L > 0)) { c[0] = 1; c[1] = c[2] = 0; L = 1; }
   for (int k = 0; k < 3; k++) c[k] /= L;
   /* largest offset from the chord over the nodes (the midspan for a cable) */
@@ -49,22 +41,22 @@ static void mode_frame(const gallop_system *s, const double *q, double c[3], dou
     double x[3], d[3];
     system_node_state(s, q, i, x, R);
     for (int k = 0; k < 3; k++) d[k] = x[k] - x0[k];
-    const double t = dot3(d, c);
+    const double t = vec3_dot(d, c);
     for (int k = 0; k < 3; k++) d[k] -= t * c[k];
-    const double nd = norm3(d);
+    const double nd = vec3_norm(d);
     if (nd > best) { best = nd; memcpy(off, d, sizeof off); }
   }
   if (!(best > 1e-9 * L)) {               /* straight: use gravity, else z */
-    const double g = norm3(m->gravity);
+    const double g = vec3_norm(m->gravity);
     for (int k = 0; k < 3; k++) off[k] = g > 0 ? m->gravity[k] : (k == 2 ? -1.0 : 0.0);
-    const double t = dot3(off, c);
+    const double t = vec3_dot(off, c);
     for (int k = 0; k < 3; k++) off[k] -= t * c[k];
-    best = norm3(off);
-    if (!(best > 0)) { off[0] = -c[1]; off[1] = c[0]; off[2] = 0; best = norm3(off); }
+    best = vec3_norm(off);
+    if (!(best > 0)) { off[0] = -c[1]; off[1] = c[0]; off[2] = 0; best = vec3_norm(off); }
     if (!(best > 0)) { off[0] = 0; off[1] = 0; off[2] = 1; best = 1; }
   }
   for (int k = 0; k < 3; k++) nrm[k] = off[k] / best;
-  cross3(c, nrm, o);
+  vec3_cross(c, nrm, o);
 }
 
 /* mirror[i]: the node at the mirror position of node i about the midspan
@@ -74,12 +66,12 @@ static void mirror_map(const gallop_model *m, int *mirror)
   const int N = m->nnodes;
   double c[3];
   for (int k = 0; k < 3; k++) c[k] = m->X[3 * (N - 1) + k] - m->X[k];
-  const double L = norm3(c);
+  const double L = vec3_norm(c);
   for (int k = 0; k < 3; k++) c[k] /= L;
   for (int i = 0; i < N; i++) {
     double di[3];
     for (int k = 0; k < 3; k++) di[k] = m->X[3 * i + k] - m->X[k];
-    const double xi = dot3(di, c);
+    const double xi = vec3_dot(di, c);
     mirror[i] = -1;
     double best = 1e-6 * L;
     for (int j = 0; j < N; j++) {
@@ -87,7 +79,7 @@ static void mirror_map(const gallop_model *m, int *mirror)
       for (int k = 0; k < 3; k++) dj[k] = m->X[3 * j + k] - m->X[k];
       /* the mirror of i: along-chord coordinate L - xi, same offset */
       for (int k = 0; k < 3; k++) e[k] = dj[k] - di[k] - (L - 2.0 * xi) * c[k];
-      const double d = norm3(e);
+      const double d = vec3_norm(e);
       if (d < best) { best = d; mirror[i] = j; }
     }
   }

@@ -20,9 +20,11 @@ const char *sweep_state_name(sweep_state s)
 
 void sweep_options_default(sweep_options *o)
 {
-  o->rtol = 1e-6;
-  o->atol = 1e-8;
-  o->output_step = 0.05;
+  dyn_options d;   /* the integration defaults are those of every run */
+  dyn_options_default(&d);
+  o->rtol = d.rtol;
+  o->atol = d.atol;
+  o->output_step = d.output_step;
   o->t_max = 3000.0;
   o->cycles = 5;
   o->tol = 2e-3;
@@ -297,7 +299,7 @@ static int seed(sweep_ctx *c, double W, char *err, size_t errlen)
     }
     modes_result_free(&mr);
   }
-  return dyn_mode_shape(s, c->sc->q, "in-plane-symmetric-1", amp, c->dq, err, errlen);
+  return dyn_sine_shape(s, c->sc->q, "in-plane-symmetric-1", amp, c->dq, err, errlen);
 }
 
 static void window_measures(const monitor *mo, const sweep_options *o, sweep_point *pt)

@@ -55,8 +55,8 @@ typedef enum {
 const char *sweep_state_name(sweep_state s);
 
 typedef struct {
-  double rtol, atol;        /* IDA tolerances (1e-6, 1e-8)                      */
-  double output_step;       /* s between samples of the l/4 displacement (0.05) */
+  double rtol, atol;        /* IDA tolerances (dyn_options_default)             */
+  double output_step;       /* s between samples of the l/4 displacement (idem) */
   double t_max;             /* time limit per speed, s (3000)                   */
   int cycles;               /* N (5)                                            */
   double tol;               /* relative amplitude change (2e-3)                 */

@@ -15,7 +15,7 @@
  * the named mode phi e^{st} of the linearization at W (modes.h; largest
  * translation scaled to AMP): displacement AMP Re(phi), velocity
  * AMP Re(s phi), so that the linear response is that mode alone.  Default: the least stable mode, 0.01 m.  Should the eigenproblem
- * fail, the geometric shapes of dyn_mode_shape are used and the summary says
+ * fail, the geometric shapes of dyn_sine_shape are used and the summary says
  * so.  The rotational part of the start is then made consistent (IDACalcIC
  * for the DAE, a Newton solve of the rotational rows for the ODE).
  */
@@ -145,12 +145,12 @@ int cmd_run(int argc, char **argv)
     } else {
       fprintf(stderr, "gallop run: modes at W = %g m/s failed (%s); using the geometric shape\n", W, err);
       if (!mode_name[0]) snprintf(mode_name, sizeof mode_name, "in-plane-antisymmetric-1");
-      if (dyn_mode_shape(s, c->q, mode_name, amp, dq, err, sizeof err)) {
+      if (dyn_sine_shape(s, c->q, mode_name, amp, dq, err, sizeof err)) {
         fprintf(stderr, "gallop run: %s\n", err);
         status = 2;
         goto done;
       }
-      source = "geometric shape (dyn_mode_shape fallback), at rest";
+      source = "geometric shape (dyn_sine_shape fallback), at rest";
       from_modes = 0;
     }
   }

@@ -40,15 +40,18 @@ typedef struct {
  *   R   current nodal rotations (27: three 3x3 row-major)
  *   W   wind speed (m/s);  e unit wind direction (3)
  *   f   applied loads (18); Kq, Kv, fW may each be NULL
- * Returns 0.
+ * Returns 0, or 1 on degenerate geometry at a Gauss point (zero tangent, or
+ * an ice axis along the tangent): f and the tangents are then zero.  A Gauss
+ * point with |U_n| below AERO_UN_MIN (1e-10 m/s, aero_element.c: no relative wind) contributes nothing
+ * and is not an error.
  */
 int aero_element_eval(const aero_params *p, const double X0[9], const double A0[9],
                       const double x[9], const double v[9], const double R[27],
                       double W, const double e[3],
                       double f[18], double *Kq, double *Kv, double *fW);
 
-/* The angle of attack (radians) and |U_n| at the element's centre node m,
- * for output and tests. */
+/* The angle of attack (radians) and |U_n| at element node NODE (0, 1, 2 for
+ * a, m, b), for output and tests; both NaN for any other NODE. */
 void aero_element_state_at_node(const double x[9], const double v[9], const double R[27],
                                 const double A0[9], int node, double W, const double e[3],
                                 double *alpha, double *Un);
