@@ -23,7 +23,7 @@
 #include "analysis/modes.h"
 #include "analysis/stability.h"
 #include "core/so3.h"
-#include "model/irvine.h"
+#include "model/cable_theory.h"
 #include "system/jacobian_check.h"
 #include "test_util.h"
 

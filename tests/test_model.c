@@ -19,7 +19,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "model/irvine.h"
+#include "model/cable_theory.h"
 #include "model/model.h"
 
 #define BENCH "models/benchmark/benchmark.cfg"

@@ -10,7 +10,7 @@
 #include "analysis/damping.h"
 #include "analysis/modes.h"
 #include "analysis/stability.h"
-#include "model/irvine.h"
+#include "model/cable_theory.h"
 #include "test_util.h"
 
 /* Still-air modes of a cable model, undamped, compared with Irvine: the first

@@ -9,7 +9,7 @@
 #include <stdio.h>
 
 #include "analysis/cable_measures.h"
-#include "model/irvine.h"
+#include "model/cable_theory.h"
 #include "test_util.h"
 
 /* Every node of the rolled-up cantilever on the exact arc of curvature

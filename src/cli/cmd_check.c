@@ -6,7 +6,7 @@
 #include <stdio.h>
 
 #include "../core/so3.h"
-#include "../model/irvine.h"
+#include "../model/cable_theory.h"
 #include "../system/system.h"
 #include "cli.h"
 

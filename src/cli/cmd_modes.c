@@ -16,7 +16,7 @@
 #include <string.h>
 
 #include "../analysis/stability.h"
-#include "../model/irvine.h"
+#include "../model/cable_theory.h"
 #include "cli.h"
 
 /* Irvine's frequency of a mode named family-n, or NAN. */

@@ -11,7 +11,7 @@
 #include "../analysis/static_solve.h"
 #include "../system/jacobian_check.h"
 #include "cli.h"
-#include "static_paths.h"
+#include "cmd_static_paths.h"
 
 /* Tolerance on the relative FD error that --check-jacobian calls a pass. */
 #define JACOBIAN_TOL 1e-6

@@ -6,7 +6,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "model/irvine.h"
+#include "model/cable_theory.h"
 
 int mesh_cable_generate(gallop_model *m, int nelem, double w)
 {

@@ -11,7 +11,7 @@
 #include <string.h>
 
 #include "core/so3.h"
-#include "model/irvine.h"
+#include "model/cable_theory.h"
 #include "model/mesh_cable.h"
 #include "model/mesh_frames.h"
 

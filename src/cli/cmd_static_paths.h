@@ -1,8 +1,8 @@
 /*
- * static_paths.h -- `gallop static --wind-range` and `--profile`.
+ * cmd_static_paths.h -- `gallop static --wind-range` and `--profile`.
  */
-#ifndef GALLOP_STATIC_PATHS_H
-#define GALLOP_STATIC_PATHS_H
+#ifndef GALLOP_CMD_STATIC_PATHS_H
+#define GALLOP_CMD_STATIC_PATHS_H
 
 #include "../analysis/continuation.h"
 

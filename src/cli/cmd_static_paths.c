@@ -1,5 +1,5 @@
 /*
- * static_paths.c -- the CSV outputs of `gallop static` along a wind-speed
+ * cmd_static_paths.c -- the CSV outputs of `gallop static` along a wind-speed
  * range (continuation) and along the span at one wind speed (profile).
  */
 #include <math.h>
@@ -11,7 +11,7 @@
 #include "../analysis/continuation.h"
 #include "../analysis/static_solve.h"
 #include "cli.h"
-#include "static_paths.h"
+#include "cmd_static_paths.h"
 
 typedef struct {
   FILE *f;

@@ -1,10 +1,10 @@
 /*
- * irvine.h -- closed-form small-sag cable theory (Irvine, Cable Structures,
+ * cable_theory.h -- closed-form small-sag cable theory (Irvine, Cable Structures,
  * 1981) and the catenary: used by `gallop check`, the mesh generator and the
  * tests as independent references.
  */
-#ifndef GALLOP_IRVINE_H
-#define GALLOP_IRVINE_H
+#ifndef GALLOP_CABLE_THEORY_H
+#define GALLOP_CABLE_THEORY_H
 
 /* Rigid catenary through level supports at x = 0 and x = span, z up:
  * z(x) = (H/w) (cosh(w (x - span/2)/H) - cosh(w span/(2H))),  w = weight per length. */

@@ -1,12 +1,12 @@
 /*
- * irvine.c -- the rigid catenary and Irvine's small-sag cable theory
+ * cable_theory.c -- the rigid catenary and Irvine's small-sag cable theory
  * (H. M. Irvine, Cable Structures, MIT Press 1981, ch. 2-3).
  *
  * Every root is found with GSL's Brent solver on a bracket that is proved
  * to hold a single sign change before the solver starts, so GSL's error
  * handler is never reached by a bad bracket.
  */
-#include "model/irvine.h"
+#include "model/cable_theory.h"
 
 #include <float.h>
 #include <math.h>
