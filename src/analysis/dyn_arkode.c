@@ -7,94 +7,46 @@
  * adaptive steps, Newton iteration, SUNLinSol_KLU on the fixed CSC pattern
  * with the analytic Jacobian df/dz = ode_rotary_jacobian.
  */
-#include "dynamics.h"
-#include "../core/nvector_fast.h"
+#include "analysis/dyn_ode_backend.h"
+#include "analysis/dynamics.h"
+#include "core/sun_check.h"
 
 #include <arkode/arkode_arkstep.h>
 #include <nvector/nvector_serial.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_klu.h>
-#include <sunmatrix/sunmatrix_sparse.h>
-
-typedef struct {
-  dyn_problem *p;
-  SUNContext ctx;
-  void *mem;
-  N_Vector y;
-  SUNMatrix A;
-  SUNLinearSolver LS;
-} ark_state;
-
-static int ark_rhs(realtype t, N_Vector yy, N_Vector ff, void *user_data)
-{
-  (void)t;
-  return dyn_ode_rhs(((ark_state *)user_data)->p, yy, ff);
-}
-
-static int ark_jac(realtype t, N_Vector yy, N_Vector fy, SUNMatrix JJ, void *user_data,
-                   N_Vector t1, N_Vector t2, N_Vector t3)
-{
-  (void)t; (void)fy; (void)t1; (void)t2; (void)t3;
-  return dyn_ode_jacobian(((ark_state *)user_data)->p, yy, JJ);
-}
-
-static void ark_destroy(void *state)
-{
-  ark_state *st = state;
-  if (!st) return;
-  if (st->mem) ARKStepFree(&st->mem);
-  if (st->LS) SUNLinSolFree(st->LS);
-  if (st->A) SUNMatDestroy(st->A);
-  if (st->y) N_VDestroy(st->y);
-  if (st->ctx) SUNContext_Free(&st->ctx);
-  free(st);
-}
-
-#define CHECK(call, what) do { rc = (call); if (rc < 0) { \
-    snprintf(err, errlen, "ARKODE: %s returned %d", what, rc); return rc; } } while (0)
 
 static int ark_create(void **state, dyn_problem *p, const dyn_options *o, char *err, size_t errlen)
 {
-  ark_state *st = calloc(1, sizeof *st);
-  int rc;
-  *state = st;
-  if (!st) { snprintf(err, errlen, "ARKODE: out of memory"); return -1; }
-  st->p = p;
-  CHECK(SUNContext_Create(NULL, &st->ctx), "SUNContext_Create");
-  st->y = nvector_fast_new(p->n, st->ctx);
-  if (!st->y) { snprintf(err, errlen, "ARKODE: N_VNew_Serial failed"); return -1; }
-  memcpy(N_VGetArrayPointer(st->y), p->y0, (size_t)p->n * sizeof(double));
-  st->mem = ARKStepCreate(NULL, ark_rhs, 0.0, st->y, st->ctx);
-  if (!st->mem) { snprintf(err, errlen, "ARKODE: ARKStepCreate failed"); return -1; }
-  CHECK(ARKStepSStolerances(st->mem, o->rtol, o->atol), "ARKStepSStolerances");
-  CHECK(ARKStepSetUserData(st->mem, st), "ARKStepSetUserData");
-  CHECK(ARKStepSetMaxNumSteps(st->mem, o->max_steps), "ARKStepSetMaxNumSteps");
-  if (o->max_step > 0.0) CHECK(ARKStepSetMaxStep(st->mem, o->max_step), "ARKStepSetMaxStep");
-  st->A = SUNSparseMatrix(p->n, p->n, p->ode->nnz, CSC_MAT, st->ctx);
-  if (!st->A) { snprintf(err, errlen, "ARKODE: SUNSparseMatrix failed"); return -1; }
-  st->LS = SUNLinSol_KLU(st->y, st->A, st->ctx);
-  if (!st->LS) { snprintf(err, errlen, "ARKODE: SUNLinSol_KLU failed"); return -1; }
-  CHECK(ARKStepSetLinearSolver(st->mem, st->LS, st->A), "ARKStepSetLinearSolver");
-  CHECK(ARKStepSetJacFn(st->mem, ark_jac), "ARKStepSetJacFn");
+  int rc = dyn_ode_state_create(state, p, "ARKODE", ARKStepFree, err, errlen);
+  if (rc) return rc;
+  dyn_ode_state *st = *state;
+  SUN_CHECK_NEW("ARKODE", st->mem, ARKStepCreate(NULL, dyn_ode_state_rhs, 0.0, st->y, st->ctx));
+  SUN_CHECK("ARKODE", ARKStepSStolerances(st->mem, o->rtol, o->atol));
+  SUN_CHECK("ARKODE", ARKStepSetUserData(st->mem, st));
+  SUN_CHECK("ARKODE", ARKStepSetMaxNumSteps(st->mem, o->max_steps));
+  if (o->max_step > 0.0) SUN_CHECK("ARKODE", ARKStepSetMaxStep(st->mem, o->max_step));
+  SUN_CHECK("ARKODE", ARKStepSetLinearSolver(st->mem, st->LS, st->A));
+  SUN_CHECK("ARKODE", ARKStepSetJacFn(st->mem, dyn_ode_state_jac));
   return 0;
+fail:
+  return rc < 0 ? rc : -1;
 }
 
 static int ark_advance(void *state, double tout, double *t, double *y)
 {
-  ark_state *st = state;
+  dyn_ode_state *st = state;
   realtype tret = 0.0;
   const int rc = ARKStepEvolve(st->mem, tout, st->y, &tret, ARK_NORMAL);
   *t = tret;
-  memcpy(y, N_VGetArrayPointer(st->y), (size_t)st->p->n * sizeof(double));
+  dyn_ode_state_read(st, y);
   return rc;
 }
 
 static void ark_stats(void *state, dyn_stats *s)
 {
-  ark_state *st = state;
+  dyn_ode_state *st = state;
   long v, fe = 0, fi = 0;
   realtype h = 0.0;
   memset(s, 0, sizeof *s);
@@ -118,5 +70,5 @@ const dyn_integrator_type dyn_arkode = {
   "arkode",
   "ARKODE ARKStep: implicit SDIRK (default order 4), adaptive steps, Newton, SUNLinSol_KLU; "
   "rotary-inertia ODE",
-  1, ark_create, ark_advance, ark_stats, ark_flag_name, ark_destroy
+  1, ark_create, ark_advance, ark_stats, ark_flag_name, dyn_ode_state_destroy
 };

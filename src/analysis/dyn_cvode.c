@@ -8,97 +8,49 @@
  * iteration, SUNLinSol_KLU on the fixed CSC pattern with the analytic
  * Jacobian df/dz = ode_rotary_jacobian; CVODE forms I - gamma J itself.
  */
-#include "dynamics.h"
-#include "../core/nvector_fast.h"
+#include "analysis/dyn_ode_backend.h"
+#include "analysis/dynamics.h"
+#include "core/sun_check.h"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_klu.h>
-#include <sunmatrix/sunmatrix_sparse.h>
-
-typedef struct {
-  dyn_problem *p;
-  SUNContext ctx;
-  void *mem;
-  N_Vector y;
-  SUNMatrix A;
-  SUNLinearSolver LS;
-} cv_state;
-
-static int cv_rhs(realtype t, N_Vector yy, N_Vector ff, void *user_data)
-{
-  (void)t;
-  return dyn_ode_rhs(((cv_state *)user_data)->p, yy, ff);
-}
-
-static int cv_jac(realtype t, N_Vector yy, N_Vector fy, SUNMatrix JJ, void *user_data,
-                  N_Vector t1, N_Vector t2, N_Vector t3)
-{
-  (void)t; (void)fy; (void)t1; (void)t2; (void)t3;
-  return dyn_ode_jacobian(((cv_state *)user_data)->p, yy, JJ);
-}
-
-static void cv_destroy(void *state)
-{
-  cv_state *st = state;
-  if (!st) return;
-  if (st->mem) CVodeFree(&st->mem);
-  if (st->LS) SUNLinSolFree(st->LS);
-  if (st->A) SUNMatDestroy(st->A);
-  if (st->y) N_VDestroy(st->y);
-  if (st->ctx) SUNContext_Free(&st->ctx);
-  free(st);
-}
-
-#define CHECK(call, what) do { rc = (call); if (rc < 0) { \
-    snprintf(err, errlen, "CVODE: %s returned %d", what, rc); return rc; } } while (0)
 
 static int cv_create(void **state, dyn_problem *p, const dyn_options *o, char *err, size_t errlen)
 {
-  cv_state *st = calloc(1, sizeof *st);
-  int rc;
-  *state = st;
-  if (!st) { snprintf(err, errlen, "CVODE: out of memory"); return -1; }
-  st->p = p;
-  CHECK(SUNContext_Create(NULL, &st->ctx), "SUNContext_Create");
-  st->y = nvector_fast_new(p->n, st->ctx);
-  if (!st->y) { snprintf(err, errlen, "CVODE: N_VNew_Serial failed"); return -1; }
-  memcpy(N_VGetArrayPointer(st->y), p->y0, (size_t)p->n * sizeof(double));
-  st->mem = CVodeCreate(CV_BDF, st->ctx);
-  if (!st->mem) { snprintf(err, errlen, "CVODE: CVodeCreate failed"); return -1; }
-  CHECK(CVodeInit(st->mem, cv_rhs, 0.0, st->y), "CVodeInit");
-  CHECK(CVodeSStolerances(st->mem, o->rtol, o->atol), "CVodeSStolerances");
-  CHECK(CVodeSetUserData(st->mem, st), "CVodeSetUserData");
-  CHECK(CVodeSetMaxNumSteps(st->mem, o->max_steps), "CVodeSetMaxNumSteps");
-  CHECK(CVodeSetStabLimDet(st->mem, SUNTRUE), "CVodeSetStabLimDet");
-  if (o->max_step > 0.0) CHECK(CVodeSetMaxStep(st->mem, o->max_step), "CVodeSetMaxStep");
-  if (o->max_order > 0) CHECK(CVodeSetMaxOrd(st->mem, o->max_order), "CVodeSetMaxOrd");
-  st->A = SUNSparseMatrix(p->n, p->n, p->ode->nnz, CSC_MAT, st->ctx);
-  if (!st->A) { snprintf(err, errlen, "CVODE: SUNSparseMatrix failed"); return -1; }
-  st->LS = SUNLinSol_KLU(st->y, st->A, st->ctx);
-  if (!st->LS) { snprintf(err, errlen, "CVODE: SUNLinSol_KLU failed"); return -1; }
-  CHECK(CVodeSetLinearSolver(st->mem, st->LS, st->A), "CVodeSetLinearSolver");
-  CHECK(CVodeSetJacFn(st->mem, cv_jac), "CVodeSetJacFn");
+  int rc = dyn_ode_state_create(state, p, "CVODE", CVodeFree, err, errlen);
+  if (rc) return rc;
+  dyn_ode_state *st = *state;
+  SUN_CHECK_NEW("CVODE", st->mem, CVodeCreate(CV_BDF, st->ctx));
+  SUN_CHECK("CVODE", CVodeInit(st->mem, dyn_ode_state_rhs, 0.0, st->y));
+  SUN_CHECK("CVODE", CVodeSStolerances(st->mem, o->rtol, o->atol));
+  SUN_CHECK("CVODE", CVodeSetUserData(st->mem, st));
+  SUN_CHECK("CVODE", CVodeSetMaxNumSteps(st->mem, o->max_steps));
+  SUN_CHECK("CVODE", CVodeSetStabLimDet(st->mem, SUNTRUE));
+  if (o->max_step > 0.0) SUN_CHECK("CVODE", CVodeSetMaxStep(st->mem, o->max_step));
+  if (o->max_order > 0) SUN_CHECK("CVODE", CVodeSetMaxOrd(st->mem, o->max_order));
+  SUN_CHECK("CVODE", CVodeSetLinearSolver(st->mem, st->LS, st->A));
+  SUN_CHECK("CVODE", CVodeSetJacFn(st->mem, dyn_ode_state_jac));
   return 0;
+fail:
+  return rc < 0 ? rc : -1;
 }
 
 static int cv_advance(void *state, double tout, double *t, double *y)
 {
-  cv_state *st = state;
+  dyn_ode_state *st = state;
   realtype tret = 0.0;
   const int rc = CVode(st->mem, tout, st->y, &tret, CV_NORMAL);
   *t = tret;
-  memcpy(y, N_VGetArrayPointer(st->y), (size_t)st->p->n * sizeof(double));
+  dyn_ode_state_read(st, y);
   return rc;
 }
 
 static void cv_stats(void *state, dyn_stats *s)
 {
-  cv_state *st = state;
+  dyn_ode_state *st = state;
   long v;
   realtype h = 0.0;
   memset(s, 0, sizeof *s);
@@ -122,5 +74,5 @@ const dyn_integrator_type dyn_cvode = {
   "cvode",
   "CVODE: variable-order BDF (1-5) with stability limit detection, Newton, SUNLinSol_KLU; "
   "rotary-inertia ODE",
-  1, cv_create, cv_advance, cv_stats, cv_flag_name, cv_destroy
+  1, cv_create, cv_advance, cv_stats, cv_flag_name, dyn_ode_state_destroy
 };

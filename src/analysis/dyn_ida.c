@@ -17,6 +17,7 @@
  */
 #include "dynamics.h"
 #include "../core/nvector_fast.h"
+#include "core/sun_check.h"
 
 #include <idas/idas.h>
 #include <nvector/nvector_serial.h>
@@ -96,9 +97,6 @@ static void ida_destroy(void *state)
   free(st);
 }
 
-#define CHECK(call, what) do { rc = (call); if (rc < 0) { \
-    snprintf(err, errlen, "IDA: %s returned %d", what, rc); goto fail; } } while (0)
-
 static int ida_create(void **state, dyn_problem *p, const dyn_options *o, char *err, size_t errlen)
 {
   ida_state *st = calloc(1, sizeof *st);
@@ -118,42 +116,37 @@ static int ida_create(void **state, dyn_problem *p, const dyn_options *o, char *
       if (st->diag[j] < 0) { snprintf(err, errlen, "IDA: ODE pattern lacks diagonal %d", j); return -1; }
     }
   }
-  CHECK(SUNContext_Create(NULL, &st->ctx), "SUNContext_Create");
+  SUN_CHECK("IDA", SUNContext_Create(NULL, &st->ctx));
   N_Vector (*vec_new)(sunindextype, SUNContext) = o->plain_nvector ? N_VNew_Serial : nvector_fast_new;
   st->y = vec_new(p->n, st->ctx);
   st->yp = vec_new(p->n, st->ctx);
   st->id = vec_new(p->n, st->ctx);
-  if (!st->y || !st->yp || !st->id) { snprintf(err, errlen, "IDA: N_VNew_Serial failed"); return -1; }
+  if (!st->y || !st->yp || !st->id) { snprintf(err, errlen, "IDA: N_VNew_Serial failed"); goto fail; }
   memcpy(N_VGetArrayPointer(st->y), p->y0, (size_t)p->n * sizeof(double));
   memcpy(N_VGetArrayPointer(st->yp), p->yp0, (size_t)p->n * sizeof(double));
   memcpy(N_VGetArrayPointer(st->id), p->id, (size_t)p->n * sizeof(double));
-  st->mem = IDACreate(st->ctx);
-  if (!st->mem) { snprintf(err, errlen, "IDA: IDACreate failed"); return -1; }
-  CHECK(IDAInit(st->mem, ida_res, 0.0, st->y, st->yp), "IDAInit");
-  CHECK(IDASStolerances(st->mem, o->rtol, o->atol), "IDASStolerances");
-  CHECK(IDASetUserData(st->mem, st), "IDASetUserData");
-  CHECK(IDASetId(st->mem, st->id), "IDASetId");
-  CHECK(IDASetMaxNumSteps(st->mem, o->max_steps), "IDASetMaxNumSteps");
-  if (o->max_step > 0.0) CHECK(IDASetMaxStep(st->mem, o->max_step), "IDASetMaxStep");
-  if (o->max_order > 0) CHECK(IDASetMaxOrd(st->mem, o->max_order), "IDASetMaxOrd");
+  SUN_CHECK_NEW("IDA", st->mem, IDACreate(st->ctx));
+  SUN_CHECK("IDA", IDAInit(st->mem, ida_res, 0.0, st->y, st->yp));
+  SUN_CHECK("IDA", IDASStolerances(st->mem, o->rtol, o->atol));
+  SUN_CHECK("IDA", IDASetUserData(st->mem, st));
+  SUN_CHECK("IDA", IDASetId(st->mem, st->id));
+  SUN_CHECK("IDA", IDASetMaxNumSteps(st->mem, o->max_steps));
+  if (o->max_step > 0.0) SUN_CHECK("IDA", IDASetMaxStep(st->mem, o->max_step));
+  if (o->max_order > 0) SUN_CHECK("IDA", IDASetMaxOrd(st->mem, o->max_order));
   if (o->ida_jacobian == DYN_IDA_DENSE_FD) {
-    st->A = SUNDenseMatrix(p->n, p->n, st->ctx);
-    if (!st->A) { snprintf(err, errlen, "IDA: SUNDenseMatrix failed"); return -1; }
-    st->LS = SUNLinSol_Dense(st->y, st->A, st->ctx);
-    if (!st->LS) { snprintf(err, errlen, "IDA: SUNLinSol_Dense failed"); return -1; }
-    CHECK(IDASetLinearSolver(st->mem, st->LS, st->A), "IDASetLinearSolver");
+    SUN_CHECK_NEW("IDA", st->A, SUNDenseMatrix(p->n, p->n, st->ctx));
+    SUN_CHECK_NEW("IDA", st->LS, SUNLinSol_Dense(st->y, st->A, st->ctx));
+    SUN_CHECK("IDA", IDASetLinearSolver(st->mem, st->LS, st->A));
   } else {
-    st->A = SUNSparseMatrix(p->n, p->n, st->nnz, CSC_MAT, st->ctx);
-    if (!st->A) { snprintf(err, errlen, "IDA: SUNSparseMatrix failed"); return -1; }
-    st->LS = SUNLinSol_KLU(st->y, st->A, st->ctx);
-    if (!st->LS) { snprintf(err, errlen, "IDA: SUNLinSol_KLU failed"); return -1; }
-    CHECK(IDASetLinearSolver(st->mem, st->LS, st->A), "IDASetLinearSolver");
-    CHECK(IDASetJacFn(st->mem, ida_jac), "IDASetJacFn");
+    SUN_CHECK_NEW("IDA", st->A, SUNSparseMatrix(p->n, p->n, st->nnz, CSC_MAT, st->ctx));
+    SUN_CHECK_NEW("IDA", st->LS, SUNLinSol_KLU(st->y, st->A, st->ctx));
+    SUN_CHECK("IDA", IDASetLinearSolver(st->mem, st->LS, st->A));
+    SUN_CHECK("IDA", IDASetJacFn(st->mem, ida_jac));
   }
   if (p->form == DYN_FORM_DAE && p->needs_ic) {
     const double t1 = o->output_step > 0.0 ? o->output_step : 1e-2;
-    CHECK(IDACalcIC(st->mem, IDA_YA_YDP_INIT, t1), "IDACalcIC");
-    CHECK(IDAGetConsistentIC(st->mem, st->y, st->yp), "IDAGetConsistentIC");
+    SUN_CHECK("IDA", IDACalcIC(st->mem, IDA_YA_YDP_INIT, t1));
+    SUN_CHECK("IDA", IDAGetConsistentIC(st->mem, st->y, st->yp));
     memcpy(p->y0, N_VGetArrayPointer(st->y), (size_t)p->n * sizeof(double));
     memcpy(p->yp0, N_VGetArrayPointer(st->yp), (size_t)p->n * sizeof(double));
     p->needs_ic = 0;

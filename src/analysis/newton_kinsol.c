@@ -6,6 +6,7 @@
  */
 #include "newton_kinsol.h"
 #include "../core/nvector_fast.h"
+#include "core/sun_check.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -63,8 +64,9 @@ newton_kinsol *nk_create(sunindextype n, sunindextype nnz, const sunindextype *c
                          const sunindextype *rowind, nk_residual_fn G, nk_jacobian_fn J,
                          void *user, int max_iters, double ftol, char *err, size_t errlen)
 {
+  int rc = -1;
   newton_kinsol *nk = calloc(1, sizeof *nk);
-  if (!nk) goto fail;
+  if (!nk) { snprintf(err, errlen, "KINSOL: out of memory"); return NULL; }
   nk->n = n;
   nk->nnz = nnz;
   nk->G = G;
@@ -74,37 +76,33 @@ newton_kinsol *nk_create(sunindextype n, sunindextype nnz, const sunindextype *c
   nk->colptr = malloc(((size_t)n + 1) * sizeof *nk->colptr);
   nk->rowind = malloc((size_t)nnz * sizeof *nk->rowind);
   nk->f = malloc((size_t)n * sizeof *nk->f);
-  if (!nk->colptr || !nk->rowind || !nk->f) goto fail;
+  if (!nk->colptr || !nk->rowind || !nk->f) { snprintf(err, errlen, "KINSOL: out of memory"); goto fail; }
   memcpy(nk->colptr, colptr, ((size_t)n + 1) * sizeof *colptr);
   memcpy(nk->rowind, rowind, (size_t)nnz * sizeof *rowind);
-  if (SUNContext_Create(NULL, &nk->ctx)) goto fail;
-  nk->u = nvector_fast_new(n, nk->ctx);
-  nk->us = nvector_fast_new(n, nk->ctx);
-  nk->fs = nvector_fast_new(n, nk->ctx);
-  nk->A = SUNSparseMatrix(n, n, nnz, CSC_MAT, nk->ctx);
-  if (!nk->u || !nk->us || !nk->fs || !nk->A) goto fail;
-  nk->LS = SUNLinSol_KLU(nk->u, nk->A, nk->ctx);
-  nk->kmem = KINCreate(nk->ctx);
-  if (!nk->LS || !nk->kmem) goto fail;
+  SUN_CHECK("KINSOL", SUNContext_Create(NULL, &nk->ctx));
+  SUN_CHECK_NEW("KINSOL", nk->u, nvector_fast_new(n, nk->ctx));
+  SUN_CHECK_NEW("KINSOL", nk->us, nvector_fast_new(n, nk->ctx));
+  SUN_CHECK_NEW("KINSOL", nk->fs, nvector_fast_new(n, nk->ctx));
+  SUN_CHECK_NEW("KINSOL", nk->A, SUNSparseMatrix(n, n, nnz, CSC_MAT, nk->ctx));
+  SUN_CHECK_NEW("KINSOL", nk->LS, SUNLinSol_KLU(nk->u, nk->A, nk->ctx));
+  SUN_CHECK_NEW("KINSOL", nk->kmem, KINCreate(nk->ctx));
   N_VConst(0.0, nk->u);
-  if (KINInit(nk->kmem, kin_G, nk->u) != KIN_SUCCESS) goto fail;
-  if (KINSetUserData(nk->kmem, nk) != KIN_SUCCESS) goto fail;
-  if (KINSetErrHandlerFn(nk->kmem, kin_err, nk) != KIN_SUCCESS) goto fail;
-  if (KINSetLinearSolver(nk->kmem, nk->LS, nk->A) != KINLS_SUCCESS) goto fail;
-  if (KINSetJacFn(nk->kmem, kin_J) != KINLS_SUCCESS) goto fail;
-  if (KINSetMaxSetupCalls(nk->kmem, 1) != KIN_SUCCESS) goto fail;
-  if (KINSetNumMaxIters(nk->kmem, max_iters) != KIN_SUCCESS) goto fail;
-  if (KINSetFuncNormTol(nk->kmem, ftol) != KIN_SUCCESS) goto fail;
-  if (KINSetScaledStepTol(nk->kmem, 1e-15) != KIN_SUCCESS) goto fail;
+  SUN_CHECK("KINSOL", KINInit(nk->kmem, kin_G, nk->u));
+  SUN_CHECK("KINSOL", KINSetUserData(nk->kmem, nk));
+  SUN_CHECK("KINSOL", KINSetErrHandlerFn(nk->kmem, kin_err, nk));
+  SUN_CHECK("KINSOL", KINSetLinearSolver(nk->kmem, nk->LS, nk->A));
+  SUN_CHECK("KINSOL", KINSetJacFn(nk->kmem, kin_J));
+  SUN_CHECK("KINSOL", KINSetMaxSetupCalls(nk->kmem, 1));
+  SUN_CHECK("KINSOL", KINSetNumMaxIters(nk->kmem, max_iters));
+  SUN_CHECK("KINSOL", KINSetFuncNormTol(nk->kmem, ftol));
+  SUN_CHECK("KINSOL", KINSetScaledStepTol(nk->kmem, 1e-15));
   /* KINSOL's default cap on the Newton step is 1000 ||u0|| (scaled), i.e.
    * about 1 from a zero start: it would truncate the first, perfectly good,
    * step of a structure loaded from rest. */
-  if (KINSetMaxNewtonStep(nk->kmem, 1e6 * sqrt((double)n)) != KIN_SUCCESS) goto fail;
-  if (KINSetPrintLevel(nk->kmem, getenv("GALLOP_KINSOL_PRINT") ? atoi(getenv("GALLOP_KINSOL_PRINT")) : 0) != KIN_SUCCESS) goto fail;
+  SUN_CHECK("KINSOL", KINSetMaxNewtonStep(nk->kmem, 1e6 * sqrt((double)n)));
+  SUN_CHECK("KINSOL", KINSetPrintLevel(nk->kmem, getenv("GALLOP_KINSOL_PRINT") ? atoi(getenv("GALLOP_KINSOL_PRINT")) : 0));
   return nk;
 fail:
-  snprintf(err, errlen, "KINSOL: could not set up the Newton solver (SUNDIALS/KLU initialisation "
-                        "failed or out of memory)");
   nk_free(nk);
   return NULL;
 }
