@@ -206,7 +206,8 @@ int modes_arpack_solve(gallop_dae *d, const double *q, double W, int undamped, i
     Sv[p] = Av[p] + sigma0 * Bv[p];
   }
   klu_defaults(&Common);
-  Sym = klu_analyze(n, Ap, Ai, &Common);
+  if (!d->klu_sym) d->klu_sym = klu_analyze(n, Ap, Ai, &Common);   /* once per pattern */
+  Sym = d->klu_sym;
   if (Sym) Num = klu_factor(Ap, Ai, Sv, Sym, &Common);
   if (!Sym || !Num) {
     snprintf(err, errlen, "modes_arpack: KLU failed on A - sigma M (sigma = %g, status %d)", sigma0,
@@ -256,7 +257,6 @@ int modes_arpack_solve(gallop_dae *d, const double *q, double W, int undamped, i
   rc = collect(res, s, q, nev, sigma0, dr, di, Z, err, errlen);
 done:
   if (Num) klu_free_numeric(&Num, &Common);
-  if (Sym) klu_free_symbolic(&Sym, &Common);
   free(y); free(Av); free(Bv); free(Sv); free(Ap); free(Ai); free(resid); free(V); free(workd);
   free(workl); free(dr); free(di); free(Z); free(workev); free(select);
   if (rc) arpack_result_free(res);

@@ -9,6 +9,7 @@
  */
 #include "dae.h"
 
+#include <klu.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -60,6 +61,12 @@ void dae_free(gallop_dae *d)
   if (!d) return;
   free(d->colptr); free(d->rowind); free(d->tmass); free(d->qd); free(d->r); free(d->K); free(d->C);
   free(d->B);
+  if (d->klu_sym) {
+    klu_common c;
+    klu_defaults(&c);
+    klu_symbolic *sym = d->klu_sym;
+    klu_free_symbolic(&sym, &c);
+  }
   free(d);
 }
 

@@ -29,6 +29,10 @@ typedef struct {
   /* scratch of the system's size */
   double *qd, *r, *K, *C;
   double *B;                /* nnz, dae_jacobian's scratch (allocated on first use) */
+  void *klu_sym;            /* klu_symbolic * of the pattern, made by the first
+                               shift-invert eigensolve (modes_arpack.c) and kept:
+                               the pattern is fixed, only the values change;
+                               freed by dae_free */
 } gallop_dae;
 
 gallop_dae *dae_create(gallop_system *s);
