@@ -6,7 +6,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "../core/so3.h"
+#include "core/so3.h"
 
 static void chord_axis(const gallop_model *m, double e[3], double *len)
 {

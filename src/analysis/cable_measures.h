@@ -11,7 +11,7 @@
 #ifndef GALLOP_CABLE_MEASURES_H
 #define GALLOP_CABLE_MEASURES_H
 
-#include "../system/system.h"
+#include "system/system.h"
 
 /* The node nearest to the middle of the chord between the first and last node. */
 int cable_midspan_node(const gallop_model *m);

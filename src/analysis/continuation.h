@@ -16,7 +16,7 @@
 #ifndef GALLOP_CONTINUATION_H
 #define GALLOP_CONTINUATION_H
 
-#include "../system/system.h"
+#include "system/system.h"
 
 typedef enum { CONT_NATURAL, CONT_ARCLENGTH } cont_method;
 typedef enum { CONT_WIND, CONT_LOAD } cont_parameter;

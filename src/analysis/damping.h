@@ -17,7 +17,7 @@
 
 #include <stdio.h>
 
-#include "../system/dae.h"
+#include "system/dae.h"
 #include "modes.h"
 
 typedef struct {

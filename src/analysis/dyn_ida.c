@@ -16,7 +16,7 @@
  * internal difference-quotient Jacobian instead of KLU and ida_jac.
  */
 #include "dynamics.h"
-#include "../core/nvector_fast.h"
+#include "core/nvector_fast.h"
 #include "core/sun_check.h"
 
 #include <idas/idas.h>

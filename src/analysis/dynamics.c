@@ -12,7 +12,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "../core/so3.h"
+#include "core/so3.h"
 #include "cable_measures.h"
 
 static int equilibrate_rotations(gallop_system *s, double *q, double W);

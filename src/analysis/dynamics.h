@@ -24,9 +24,9 @@
 
 #include <stddef.h>
 
-#include "../system/dae.h"
-#include "../system/ode_rotary.h"
-#include "../system/system.h"
+#include "system/dae.h"
+#include "system/ode_rotary.h"
+#include "system/system.h"
 
 /* ---- the equations and their initial state ------------------------------- */
 

@@ -45,7 +45,7 @@
 #ifndef GALLOP_MODES_H
 #define GALLOP_MODES_H
 
-#include "../system/dae.h"
+#include "system/dae.h"
 
 #define MODES_S_MAX 1e7   /* |s| (1/s) beyond which an eigenvalue counts as infinite */
 #define MODES_OSC_TOL 1e-8 /* a pair with |Im s| <= this * |s| is two real eigenvalues */

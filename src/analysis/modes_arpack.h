@@ -47,7 +47,7 @@
 
 #include <stddef.h>
 
-#include "../system/dae.h"
+#include "system/dae.h"
 
 /* DAE size (nq + nt) above which MODES_AUTO (modes.h) replaces the dense
  * pencil by this solver (docs/performance.md: dggev 0.7 s at n = 567, 6 s

@@ -5,7 +5,7 @@
  * report instead of being printed.
  */
 #include "newton_kinsol.h"
-#include "../core/nvector_fast.h"
+#include "core/nvector_fast.h"
 #include "core/sun_check.h"
 
 #include <math.h>

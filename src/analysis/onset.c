@@ -9,8 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../model/mesh_cable.h"
-#include "../model/mesh_frames.h"
+#include "model/mesh_cable.h"
+#include "model/mesh_frames.h"
 
 void onset_options_default(onset_options *o)
 {

@@ -19,7 +19,7 @@
 #ifndef GALLOP_STABILITY_H
 #define GALLOP_STABILITY_H
 
-#include "../analysis/static_solve.h"
+#include "analysis/static_solve.h"
 #include "damping.h"
 #include "modes.h"
 

@@ -15,8 +15,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../core/so3.h"
-#include "../system/jacobian_check.h"
+#include "core/so3.h"
+#include "system/jacobian_check.h"
 #include "newton_kinsol.h"
 
 struct static_solver {

@@ -7,7 +7,7 @@
 #ifndef GALLOP_STATIC_SOLVE_H
 #define GALLOP_STATIC_SOLVE_H
 
-#include "../system/system.h"
+#include "system/system.h"
 
 typedef struct {
   int steps;            /* load steps from lambda = 0 to 1 (>= 1)              */

@@ -8,8 +8,8 @@
 
 #include <stdio.h>
 
-#include "../analysis/modes.h"
-#include "../model/model.h"
+#include "analysis/modes.h"
+#include "model/model.h"
 
 int cmd_check(int argc, char **argv);
 int cmd_static(int argc, char **argv);

@@ -12,7 +12,7 @@
 #define GALLOP_MODEL_H
 
 #include <stddef.h>
-#include "../elements/aero_table.h"
+#include "elements/aero_table.h"
 
 enum { GALLOP_DOF_PER_NODE = 6 };
 

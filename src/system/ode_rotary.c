@@ -19,7 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../core/so3.h"
+#include "core/so3.h"
 
 void ode_rotary_dtinv(const double th[3], const double w[3], double D[9])
 {

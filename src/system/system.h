@@ -24,8 +24,8 @@
 #define GALLOP_SYSTEM_H
 
 #include <sundials/sundials_types.h>
-#include "../elements/beam_corot.h"
-#include "../model/model.h"
+#include "elements/beam_corot.h"
+#include "model/model.h"
 
 typedef struct {
   double W;       /* wind speed, m/s                                        */
@@ -59,7 +59,13 @@ typedef struct {
   sunindextype *ray_rowptr, *ray_colind;  /* CSR of C: nq + 1, its nonzeros */
   double *ray_val;
 
-  /* scratch, so that the assembly allocates nothing */
+  /* The nodal state of the last assembly, part of the system's state (not
+   * only scratch: readers rely on it).  Validity rule: every system_forces
+   * call overwrites xnode, Rnode and vnode with the state q, qd it was given;
+   * Tnode only when it asked for K or C (a residual-only call leaves the
+   * previous one).  So xnode/Rnode describe the last call, Tnode the last
+   * Jacobian call; a reader (modes_classifier_init, the eccentricity and
+   * aerodynamic assembly) reads them right after the call it depends on. */
   double *xnode;            /* 3*nnodes current positions  */
   double *Rnode;            /* 9*nnodes current rotations  */
   double *Tnode;            /* 9*nnodes T(theta), of the last system_forces
@@ -75,6 +81,8 @@ void system_free(gallop_system *s);
  * receive the Jacobians when not NULL.  qd may be NULL (at rest).
  * Returns 0, or 1 if an element reports a local rotation near pi, or 2 if a
  * nodal rotation vector gets close to pi (|theta| > 0.9 pi; rebase first).
+ * Side effect: s->xnode, Rnode, vnode (and Tnode when K or C is asked for)
+ * become the nodal state of q, qd (see their validity rule above).
  */
 int system_forces(gallop_system *s, const double *q, const double *qd,
                   gallop_params p, double *r, double *K, double *C, double *FW);

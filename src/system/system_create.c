@@ -14,7 +14,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "../core/so3.h"
+#include "core/so3.h"
 
 /* Sorted, unique neighbour lists (each node is its own neighbour). */
 typedef struct {

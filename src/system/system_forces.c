@@ -10,10 +10,10 @@
 #include <math.h>
 #include <string.h>
 
-#include "../core/so3.h"
-#include "../elements/aero_element.h"
-#include "../elements/beam_corot.h"
-#include "../elements/eccentricity.h"
+#include "core/so3.h"
+#include "elements/aero_element.h"
+#include "elements/beam_corot.h"
+#include "elements/eccentricity.h"
 
 /* Beyond this the rotation vector parametrization is near its singularity. */
 #define THETA_LIMIT (0.9 * M_PI)

@@ -6,8 +6,8 @@
 
 #include <math.h>
 
-#include "../core/so3.h"
-#include "../elements/beam_corot.h"
+#include "core/so3.h"
+#include "elements/beam_corot.h"
 
 void system_node_state(const gallop_system *s, const double *q, int node, double x[3], double R[9])
 {
