@@ -33,6 +33,7 @@ Test(sun_check, kinsol_setup_failure_names_the_call_and_flag)
   newton_kinsol *nk = nk_create(1, 1, colptr, rowind, zero_residual, unit_jacobian, NULL, 10, -1.0, err, sizeof err);
   cr_expect_null(nk);
   cr_expect(strstr(err, "KINSOL: KINSetFuncNormTol returned -") != NULL, "%s", err);
+  cr_log_info("%s", err);
   nk_free(nk);
 }
 
@@ -56,6 +57,7 @@ Test(sun_check, integrator_setup_failure_names_the_call_and_flag, .timeout = 60)
     dyn_result res;
     cr_expect_neq(dyn_run(cases[k].T, &p, &o, NULL, NULL, &res), 0);
     cr_expect(strstr(res.message, cases[k].call) != NULL, "%s", res.message);
+    cr_log_info("%s", res.message);
     dyn_problem_free(&p);
   }
   tu_free(&sm);
