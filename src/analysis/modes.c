@@ -555,3 +555,24 @@ void modes_initial_motion(const modes_result *r, int k, double amp, double *dq, 
     qd[i] = amp * (md->sigma * re[i] - md->omega * im[i]);
   }
 }
+
+int modes_start_motion(gallop_dae *d, const double *q, double W, const char *name, double amp,
+                       double *dq, double *qd, gallop_mode *md, char *err, size_t errlen)
+{
+  modes_result mr;
+  char why[512];
+  if (modes_compute(d, q, W, 0, &mr, why, sizeof why)) {
+    snprintf(err, errlen, "the modes at W = %g m/s failed: %s", W, why);
+    return 1;
+  }
+  const int k = modes_start_mode(&mr, name, why, sizeof why);
+  if (k < 0) {
+    snprintf(err, errlen, "at W = %g m/s: %s", W, why);
+    modes_result_free(&mr);
+    return name && name[0] ? 2 : 1;
+  }
+  if (md) *md = mr.modes[k];
+  modes_initial_motion(&mr, k, amp, dq, qd);
+  modes_result_free(&mr);
+  return 0;
+}

@@ -168,6 +168,17 @@ int modes_start_mode(const modes_result *r, const char *name, char *err, size_t 
  * qd = amp Re(s phi) (nq entries each), i.e. a start on that mode alone. */
 void modes_initial_motion(const modes_result *r, int k, double amp, double *dq, double *qd);
 
+/* The one start of a run on a mode (run and compare): the modes of the
+ * equilibrium q (nq, static) at W with damping (modes_compute), the mode
+ * NAME or the least stable one (modes_start_mode), and its motion
+ * (modes_initial_motion) into dq, qd; *md (may be NULL) receives the mode.
+ * Returns 0; 2 if the named mode is missing (a user error: err names the
+ * modes there are); 1 if the eigensolve failed or there is no oscillatory
+ * mode.  There is no fallback: a run that cannot start on the mode asked
+ * for does not start (err says why). */
+int modes_start_motion(gallop_dae *d, const double *q, double W, const char *name, double amp,
+                       double *dq, double *qd, gallop_mode *md, char *err, size_t errlen);
+
 /* Index of the (physical) oscillatory mode with the largest growth rate,
  * -1 if none. */
 int modes_least_stable(const modes_result *r);

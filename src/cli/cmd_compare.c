@@ -190,23 +190,14 @@ int cmd_compare(int argc, char **argv)
   qd = calloc((size_t)s->nq, sizeof *qd);
   if (!dq || !qd) { status = 1; goto done; }
   if (amp != 0.0) {
-    modes_result mr;
-    if (modes_compute(c->d, c->q, W, 0, &mr, err, sizeof err)) {
-      fprintf(stderr, "gallop compare: modes at W = %g m/s: %s\n", W, err);
-      status = 1;
+    gallop_mode md;
+    const int rc = modes_start_motion(c->d, c->q, W, mode_name, amp, dq, qd, &md, err, sizeof err);
+    if (rc) {
+      fprintf(stderr, "gallop compare: %s%s\n", err, rc == 2 ? " (gallop modes lists the modes)" : "");
+      status = rc;
       goto done;
     }
-    char why[512];
-    const int k = modes_start_mode(&mr, mode_name, why, sizeof why);
-    if (k < 0) {
-      fprintf(stderr, "gallop compare: at W = %g m/s: %s\n", W, why);
-      modes_result_free(&mr);
-      status = 2;
-      goto done;
-    }
-    snprintf(mode_name, sizeof mode_name, "%s", mr.modes[k].name);
-    modes_initial_motion(&mr, k, amp, dq, qd);
-    modes_result_free(&mr);
+    snprintf(mode_name, sizeof mode_name, "%s", md.name);
   }
   dyn_stations_init(&ref.st, s, c->q);
   h.st = ref.st;

@@ -17,9 +17,11 @@
  * fitted), continued to W (stability.h), plus the real motion at t = 0 of
  * the named mode phi e^{st} of the linearization at W (modes.h; largest
  * translation scaled to AMP): displacement AMP Re(phi), velocity
- * AMP Re(s phi), so that the linear response is that mode alone.  Default: the least stable mode, 0.01 m.  Should the eigenproblem
- * fail, the geometric shapes of dyn_sine_shape are used and the summary says
- * so.  The rotational part of the start is then made consistent (IDACalcIC
+ * AMP Re(s phi), so that the linear response is that mode alone
+ * (modes_start_motion, shared with compare).  Default: the least stable
+ * mode, 0.01 m.  Should the eigenproblem fail, or the named mode be
+ * missing, the run does not start (exit 1, or 2 for a missing name).  The
+ * rotational part of the start is then made consistent (IDACalcIC
  * for the DAE, a Newton solve of the rotational rows for the ODE).
  */
 #include <math.h>
@@ -145,39 +147,21 @@ int cmd_run(int argc, char **argv)
 
   /* the perturbation */
   const char *source = "eigenmode of the linearization at W (modes.h): x = AMP Re(phi), x' = AMP Re(s phi)";
-  int from_modes = 1;
   double pert_freq = NAN, pert_sigma = NAN;
   if (amp != 0.0) {
-    modes_result mr;
-    if (modes_compute(c->d, c->q, W, 0, &mr, err, sizeof err) == 0) {
-      char why[512];
-      const int k = modes_start_mode(&mr, mode_name, why, sizeof why);
-      if (k < 0) {
-        fprintf(stderr, "gallop run: at W = %g m/s: %s (gallop modes lists the modes)\n", W, why);
-        modes_result_free(&mr);
-        status = mode_name[0] ? 2 : 1;
-        goto done;
-      }
-      const gallop_mode *md = &mr.modes[k];
-      snprintf(mode_name, sizeof mode_name, "%s", md->name);
-      pert_freq = md->freq_hz;
-      pert_sigma = md->sigma;
-      modes_initial_motion(&mr, k, amp, dq, qd);
-      modes_result_free(&mr);
-    } else {
-      fprintf(stderr, "gallop run: modes at W = %g m/s failed (%s); using the geometric shape\n", W, err);
-      if (!mode_name[0]) snprintf(mode_name, sizeof mode_name, "in-plane-antisymmetric-1");
-      if (dyn_sine_shape(s, c->q, mode_name, amp, dq, err, sizeof err)) {
-        fprintf(stderr, "gallop run: %s\n", err);
-        status = 2;
-        goto done;
-      }
-      source = "geometric shape (dyn_sine_shape fallback), at rest";
-      from_modes = 0;
+    gallop_mode md;
+    const int rc = modes_start_motion(c->d, c->q, W, mode_name, amp, dq, qd, &md, err, sizeof err);
+    if (rc) {
+      fprintf(stderr, "gallop run: %s%s\n", err, rc == 2 ? " (gallop modes lists the modes)" : "");
+      status = rc;
+      goto done;
     }
+    snprintf(mode_name, sizeof mode_name, "%s", md.name);
+    pert_freq = md.freq_hz;
+    pert_sigma = md.sigma;
   }
 
-  if (dyn_problem_init(&p, s, W, J, c->q, dq, from_modes ? qd : NULL, err, sizeof err)) {
+  if (dyn_problem_init(&p, s, W, J, c->q, dq, qd, err, sizeof err)) {
     fprintf(stderr, "gallop run: %s\n", err);
     status = 1;
     goto done;
