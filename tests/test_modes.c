@@ -80,19 +80,7 @@ Test(modes, rayleigh_fit_ratio_at_named_modes)
   cr_assert_not_null(c->s->K0);
   modes_result mr;
   cr_assert_eq(modes_compute(c->d, c->q, 0.0, 0, &mr, err, sizeof err), 0, "%s", err);
-  for (int k = 0; k < 2; k++) {
-    const gallop_mode *md = modes_find(&mr, m->damping_modes[k]);
-    cr_assert_not_null(md, "no mode %s", m->damping_modes[k]);
-    cr_expect(fabs(md->zeta - m->damping_ratio) < 1e-3 * m->damping_ratio, "%s: zeta %.8f, target %.8f",
-              md->name, md->zeta, m->damping_ratio);
-  }
-  for (int k = 0; k < 10 && k < mr.noscillatory; k++) {
-    const gallop_mode *md = &mr.modes[k];
-    const double w0 = hypot(md->sigma, md->omega);
-    const double ref = rayleigh_ratio(&c->fit, w0);
-    cr_expect(fabs(md->zeta - ref) < 1e-3 * ref, "%s: zeta %.8f, Rayleigh %.8f", md->name, md->zeta, ref);
-    cr_expect(md->sigma < 0);
-  }
+  tu_expect_rayleigh_ratios(c, &mr);
   modes_result_free(&mr);
   stability_free(c);
   model_free(m);

@@ -32,19 +32,7 @@ Test(rayleigh_eccentric, fit_ratio_at_named_modes_with_ice_offset, .timeout = 12
   cr_assert(c->fit.active);
   modes_result mr;
   cr_assert_eq(modes_compute(c->d, c->q, 0.0, 0, &mr, err, sizeof err), 0, "%s", err);
-  for (int k = 0; k < 2; k++) {
-    const gallop_mode *md = modes_find(&mr, m->damping_modes[k]);
-    cr_assert_not_null(md, "no mode %s", m->damping_modes[k]);
-    cr_log_info("e = %g m, %s: zeta %.8f, target %.8f", m->ice_e, md->name, md->zeta, m->damping_ratio);
-    cr_expect(fabs(md->zeta - m->damping_ratio) < 1e-3 * m->damping_ratio, "%s: zeta %.8f, target %.8f",
-              md->name, md->zeta, m->damping_ratio);
-  }
-  for (int k = 0; k < 10 && k < mr.noscillatory; k++) {
-    const gallop_mode *md = &mr.modes[k];
-    const double w0 = hypot(md->sigma, md->omega);
-    const double ref = rayleigh_ratio(&c->fit, w0);
-    cr_expect(fabs(md->zeta - ref) < 1e-3 * ref, "%s: zeta %.8f, Rayleigh %.8f", md->name, md->zeta, ref);
-  }
+  tu_expect_rayleigh_ratios(c, &mr);
   int nrot = 0, nb = 0;
   for (int i = 0; i < c->s->nq; i++) nrot += !c->s->is_trans[i];
   for (int k = 0; k < mr.nmodes; k++) {

@@ -5,6 +5,8 @@
 #ifndef GALLOP_TEST_UTIL_H
 #define GALLOP_TEST_UTIL_H
 
+#include "analysis/modes.h"
+#include "analysis/stability.h"
 #include "analysis/static_solve.h"
 #include "model/model.h"
 #include "system/system.h"
@@ -23,6 +25,11 @@ gallop_model *tu_read(const char *path);
  * steps; fails the test if the solve does not converge. */
 void tu_solve(const char *path, double W, solved_model *out);
 void tu_free(solved_model *sm);
+
+/* The Rayleigh fit of c, checked on the still-air damped modes mr: the
+ * model's ratio at its two named modes, a/(2w) + b w/2 at the ten lowest
+ * oscillatory ones (1e-3 relative), all decaying; logs the named ones. */
+void tu_expect_rayleigh_ratios(const stability_ctx *c, const modes_result *mr);
 
 /* A reproducible pseudo-random number in [-0.5, 0.5). */
 double tu_rand(unsigned long *state);
