@@ -12,10 +12,9 @@
 #include "newton_kinsol.h"
 #include "static_solve.h"
 
-/* A corrector that moves the state by more than this many times the
- * predicted change (natural), or by more than this fraction of the step
- * (arclength), is taken to have jumped to another branch. */
-#define JUMP_FACTOR 4.0
+/* Arclength: a corrector that moves the state by more than this fraction
+ * of the step is taken to have jumped to another branch (the natural
+ * method's rule is CONT_JUMP_FACTOR, continuation.h). */
 #define ARC_JUMP_FRACTION 0.5
 
 void cont_options_default(cont_options *o)
@@ -78,91 +77,167 @@ int cont_initial_state(gallop_system *s, double *q, const cont_options *o, cont_
 
 /* ---------------------------------------------------------------- natural */
 
+int cont_natural_init(cont_natural *w, gallop_system *s, static_solver *ss, double *q, double mu,
+                      cont_parameter parameter, double fixed_W, double fixed_lambda)
+{
+  memset(w, 0, sizeof *w);
+  w->s = s;
+  w->ss = ss;
+  w->parameter = parameter;
+  w->fixed_W = fixed_W;
+  w->fixed_lambda = fixed_lambda;
+  w->max_step = 0.5;
+  w->min_step = 1e-6;
+  w->jump_min_step = 1e-3;
+  w->accept_jumps = 1;
+  w->q = q;
+  w->mu = mu;
+  const size_t n = (size_t)s->nq;
+  w->qprev = malloc(n * sizeof *w->qprev);
+  w->qt = malloc(n * sizeof *w->qt);
+  w->qpred = malloc(n * sizeof *w->qpred);
+  w->us = malloc(n * sizeof *w->us);
+  w->fs = malloc(n * sizeof *w->fs);
+  if (!w->qprev || !w->qt || !w->qpred || !w->us || !w->fs) { cont_natural_free(w); return -1; }
+  static_scales(s, parameter == CONT_WIND ? mu : fixed_W, 1e-8, w->fs, w->us);
+  return 0;
+}
+
+void cont_natural_free(cont_natural *w)
+{
+  free(w->qprev); free(w->qt); free(w->qpred); free(w->us); free(w->fs);
+  w->qprev = w->qt = w->qpred = w->us = w->fs = NULL;
+}
+
+static gallop_params natural_params(const cont_natural *w, double mu)
+{
+  gallop_params p;
+  if (w->parameter == CONT_WIND) { p.W = mu; p.lambda = w->fixed_lambda; }
+  else { p.W = w->fixed_W; p.lambda = mu; }
+  return p;
+}
+
+int cont_natural_step_to(cont_natural *w, double target)
+{
+  const int n = w->s->nq;
+  const double sz = 1e-12 * (1.0 + fabs(target));
+  w->h = w->max_step;   /* each move starts with the full step */
+  w->message[0] = '\0';
+  w->jumped = 0;
+  while (w->mu != target) {
+    const double dir = target > w->mu ? 1.0 : -1.0;
+    const double dmu = w->mu - w->muprev;
+    const double h = fmin(w->h, fabs(target - w->mu));
+    double mt = w->mu + dir * h;
+    if (fabs(target - mt) < sz) mt = target;
+    /* the secant from the last two equilibria predicts every step after the
+     * first, however long against the last one: the tangent error of a
+     * secant over a short last step is that of a tangent, so the jump rule
+     * judges every step alike (a poor prediction is retried from q) */
+    const int predicted = w->have_prev && fabs(dmu) > 1e-12;
+    for (int i = 0; i < n; i++)
+      w->qpred[i] = predicted ? w->q[i] + (mt - w->mu) / dmu * (w->q[i] - w->qprev[i]) : w->q[i];
+    memcpy(w->qt, w->qpred, (size_t)n * sizeof *w->qt);
+    static_result sr;
+    memset(&sr, 0, sizeof sr);
+    const gallop_params p = natural_params(w, mt);
+    int ok = static_solver_solve(w->ss, w->qt, p, &sr) == 0;
+    w->solves++;
+    w->newton_iters += sr.newton_iters;
+    if (!ok && predicted) {          /* retry from the current equilibrium */
+      memcpy(w->qt, w->q, (size_t)n * sizeof *w->qt);
+      memset(&sr, 0, sizeof sr);
+      ok = static_solver_solve(w->ss, w->qt, p, &sr) == 0;
+      w->solves++;
+      w->newton_iters += sr.newton_iters;
+    }
+    if (ok && predicted) {
+      /* the branch-jump rule (continuation.h) */
+      double pred = 0.0, corr = 0.0;
+      for (int i = 0; i < n; i++) {
+        pred = fmax(pred, fabs((w->qpred[i] - w->q[i]) * w->us[i]));
+        corr = fmax(corr, fabs((w->qt[i] - w->qpred[i]) * w->us[i]));
+      }
+      if (corr > CONT_JUMP_FACTOR * fmax(pred, 1e-12)) {
+        if (fabs(mt - w->mu) > w->jump_min_step) { w->h = 0.5 * h; continue; }
+        if (w->accept_jumps) {
+          w->jumps++;
+          w->jump_mu = mt;
+        } else {
+          w->jumped = 1;
+          w->mu_failed = mt;
+          w->kin_flag = 0;
+          snprintf(w->message, sizeof w->message,
+                   "the corrector jumped (scaled change %.3g for a predicted %.3g): a fold or a branch "
+                   "point is near", corr, pred);
+          return 1;
+        }
+      }
+    }
+    if (ok) {
+      memcpy(w->qprev, w->q, (size_t)n * sizeof *w->q);
+      memcpy(w->q, w->qt, (size_t)n * sizeof *w->q);
+      w->muprev = w->mu;
+      w->mu = mt;
+      w->have_prev = 1;
+      w->h = fmin(w->max_step, 2.0 * h);
+      continue;
+    }
+    w->h = 0.5 * h;
+    if (w->h < w->min_step) {
+      w->mu_failed = mt;
+      w->kin_flag = sr.kin_flag;
+      snprintf(w->message, sizeof w->message, "%.600s", sr.message);
+      return 1;
+    }
+  }
+  return 0;
+}
+
 static int run_natural(gallop_system *s, double *q, const cont_options *o, cont_callback cb,
                        void *user, cont_result *res)
 {
-  const int n = s->nq;
   const double dir = o->stop >= o->start ? 1.0 : -1.0, step = fabs(o->step);
   const int ngrid = (int)floor(fabs(o->stop - o->start) / step + 1e-9);
   static_options so;
   static_options_default(&so);
   static_solver *ss = static_solver_create(s, &so, res->message, sizeof res->message);
-  double *qprev = malloc((size_t)n * sizeof *qprev), *qtry = malloc((size_t)n * sizeof *qtry);
-  double *qpred = malloc((size_t)n * sizeof *qpred), *us = malloc((size_t)n * sizeof *us);
-  double *fs = malloc((size_t)n * sizeof *fs);
-  if (!ss || !qprev || !qtry || !qpred || !us || !fs) {
+  cont_natural w;
+  if (!ss || cont_natural_init(&w, s, ss, q, o->start, o->parameter, o->fixed_W, o->fixed_lambda)) {
     static_solver_free(ss);
-    free(qprev); free(qtry); free(qpred); free(us); free(fs);
     return 1;
   }
-  static_scales(s, params_at(o, o->start).W, 1e-8, fs, us);
+  w.max_step = step;
+  w.min_step = step * o->min_step_fraction;
+  w.jump_min_step = w.min_step;
+  w.accept_jumps = 0;
 
   cont_point pt = { o->start, 0, 0, 0 };
   int rc = cb && cb(s, q, &pt, user);
   res->points = 1;
-  double mu = o->start, muprev = 0.0, h = step;
-  int have_prev = 0, k = 1, last_iters = 0;
-  while (!rc && k <= ngrid) {
+  for (int k = 1; !rc && k <= ngrid; k++) {
     const double grid = o->start + dir * k * step;
-    double target = mu + dir * h;
-    if ((target - grid) * dir > -1e-12 * step) target = grid;
-    for (int i = 0; i < n; i++)
-      qtry[i] = have_prev ? q[i] + (q[i] - qprev[i]) * (target - mu) / (mu - muprev) : q[i];
-    static_result sr;
-    memset(&sr, 0, sizeof sr);
-    /* the predicted change of the state, to judge the corrector by */
-    double pred = 0.0;
-    for (int i = 0; i < n; i++) pred = fmax(pred, fabs((qtry[i] - q[i]) * us[i]));
-    for (int i = 0; i < n; i++) qpred[i] = qtry[i];
-    int ok = static_solver_solve(ss, qtry, params_at(o, target), &sr) == 0;
-    if (ok && have_prev) {
-      /* A corrector that lands much farther from the prediction than the
-       * prediction itself moved has jumped to another branch (past a fold):
-       * refuse it and shorten the step instead. */
-      double corr = 0.0;
-      for (int i = 0; i < n; i++) corr = fmax(corr, fabs((qtry[i] - qpred[i]) * us[i]));
-      if (corr > JUMP_FACTOR * fmax(pred, 1e-12)) {
-        ok = 0;
-        snprintf(sr.message, sizeof sr.message,
-                 "the corrector jumped (scaled change %.3g for a predicted %.3g): a fold or a branch "
-                 "point is near",
-                 corr, pred);
-      }
-    }
-    if (ok) {
-      memcpy(qprev, q, (size_t)n * sizeof *q);
-      memcpy(q, qtry, (size_t)n * sizeof *q);
-      muprev = mu;
-      mu = target;
-      have_prev = 1;
-      res->newton_iters += sr.newton_iters;
-      last_iters += (int)sr.newton_iters;
-      if (target == grid) {
-        pt.mu = mu;
-        pt.newton_iters = last_iters;
-        pt.index = res->points++;
-        last_iters = 0;
-        rc = cb && cb(s, q, &pt, user);
-        k++;
-      }
-      h = fmin(step, 2.0 * h);
-      continue;
-    }
-    res->newton_iters += sr.newton_iters;
-    h *= 0.5;
-    if (h < step * o->min_step_fraction) {
+    const long it0 = w.newton_iters;
+    const int frc = cont_natural_step_to(&w, grid);
+    res->newton_iters += w.newton_iters - it0;
+    if (frc) {
       res->failed = 1;
-      res->mu_failed = target;
-      res->kin_flag = sr.kin_flag;
+      res->mu_failed = w.mu_failed;
+      res->kin_flag = w.kin_flag;
       snprintf(res->message, sizeof res->message,
                "natural-parameter continuation stopped: no equilibrium found at %s = %g with steps "
                "down to %g (a fold? try --method arclength). Last solver message: %.400s",
-               param_name(o), target, h * 2.0, sr.message);
+               param_name(o), w.mu_failed, w.jumped ? w.jump_min_step : w.min_step, w.message);
       rc = 1;
+      break;
     }
+    pt.mu = w.mu;
+    pt.newton_iters = (int)(w.newton_iters - it0);
+    pt.index = res->points++;
+    rc = cb && cb(s, q, &pt, user);
   }
+  cont_natural_free(&w);
   static_solver_free(ss);
-  free(qprev); free(qtry); free(qpred); free(us); free(fs);
   return res->failed ? 1 : 0;
 }
 

@@ -3,10 +3,10 @@
  * parameter mu changes: the wind speed W (the default) or the load factor
  * lambda (gravity, eccentricity, dead loads).
  *
- * natural    mu on the grid start, start + step, ..., stop; secant predictor
- *            from the last two points; a failed corrector halves the step
- *            (substeps between grid points are not reported), down to
- *            step * min_step_fraction; success doubles it back.
+ * natural    mu on the grid start, start + step, ..., stop, walked with
+ *            cont_natural (below: secant predictor, step halving down to
+ *            step * min_step_fraction, the branch-jump rule with jumps
+ *            refused); substeps between grid points are not reported.
  * arclength  pseudo-arclength: unknowns (q, mu), the extra equation
  *            t . D (z - z_pred) = 0 with the scaled secant tangent t; the
  *            bordered Jacobian [dF/dq dF/dmu; t^T] (dF/dW analytic, dF/dlambda
@@ -16,6 +16,7 @@
 #ifndef GALLOP_CONTINUATION_H
 #define GALLOP_CONTINUATION_H
 
+#include "analysis/static_solve.h"
 #include "system/system.h"
 
 typedef enum { CONT_NATURAL, CONT_ARCLENGTH } cont_method;
@@ -62,5 +63,59 @@ int continuation_run(gallop_system *s, double *q, const cont_options *o, cont_ca
 
 /* Solve the first point: statics with load stepping at mu = start. */
 int cont_initial_state(gallop_system *s, double *q, const cont_options *o, cont_result *res);
+
+/* ---- the natural-parameter step, shared by every command --------------
+ *
+ * cont_natural moves an equilibrium q from mu to a target mu, in steps of at
+ * most max_step: a secant predictor from the last two equilibria, the
+ * corrector started from it and,
+ * should it fail, from q itself; a failed corrector halves the step, down to
+ * min_step; a success doubles it back; each call starts at max_step.
+ * continuation_run's natural method walks its grid with it, and
+ * stability_move_to (stability, onset, modes, run, compare, sweep) moves the
+ * branch with it.
+ *
+ * The branch-jump rule (one, for all): a converged corrector has jumped to
+ * another branch when it lands farther from the secant prediction than
+ * CONT_JUMP_FACTOR times the predicted change, both in the scaled max norm
+ * of static_scales (translations over the length scale, rotations in rad).
+ * A jump is retried with half the step down to jump_min_step; there it is
+ *   accept_jumps = 1: accepted, counted (jumps, jump_mu): the analyses go on
+ *                     along the branch the corrector found (a fold passed);
+ *   accept_jumps = 0: refused, a failure (continuation_run: a fold is near,
+ *                     arclength is the method that follows it).
+ * The first step has no secant prediction, nothing to judge the corrector
+ * by: no jump is detected there. */
+#define CONT_JUMP_FACTOR 4.0
+
+typedef struct {
+  gallop_system *s;
+  static_solver *ss;          /* the corrector (not owned)                     */
+  cont_parameter parameter;   /* mu is W or the load factor                    */
+  double fixed_W, fixed_lambda;
+  double max_step, min_step, jump_min_step;
+  int accept_jumps;
+  double *q;                  /* nq: the current equilibrium (the caller's)    */
+  double mu;
+  int jumps;                  /* jumps accepted                                */
+  double jump_mu;             /* where the last one was                        */
+  long solves, newton_iters;  /* corrector calls and their Newton iterations   */
+  /* on failure: */
+  double mu_failed;           /* the step that failed for good                 */
+  int kin_flag;               /* KINSOL's code there (0 for a refused jump)    */
+  int jumped;                 /* 1 if it failed as a refused jump              */
+  char message[640];          /* the corrector's message or the jump's sizes   */
+  /* private */
+  double *qprev, *qt, *qpred, *us, *fs, muprev, h;
+  int have_prev;
+} cont_natural;
+
+/* q (nq, the caller's) an equilibrium at mu.  0, or -1 out of memory. */
+int cont_natural_init(cont_natural *w, gallop_system *s, static_solver *ss, double *q, double mu,
+                      cont_parameter parameter, double fixed_W, double fixed_lambda);
+void cont_natural_free(cont_natural *w);
+/* Move to target: 0 reached (w->q, w->mu), 1 failed (w->mu_failed, kin_flag,
+ * jumped, message; q stays the last equilibrium reached). */
+int cont_natural_step_to(cont_natural *w, double target);
 
 #endif

@@ -17,14 +17,12 @@ stability_ctx *stability_create_with(gallop_model *m, modes_method eigensolver, 
   stability_ctx *c = calloc(1, sizeof *c);
   if (!c) { snprintf(err, errlen, "stability: out of memory"); return NULL; }
   c->m = m;
-  c->max_step = 0.5;
   c->eigensolver = eigensolver;
   c->s = system_create(m, err, errlen);
   if (!c->s) { free(c); return NULL; }
   c->d = dae_create(c->s);
   c->q = calloc((size_t)c->s->nq, sizeof *c->q);
-  c->qprev = calloc((size_t)c->s->nq, sizeof *c->qprev);
-  if (!c->d || !c->q || !c->qprev) {
+  if (!c->d || !c->q) {
     snprintf(err, errlen, "stability: out of memory");
     stability_free(c);
     return NULL;
@@ -46,76 +44,42 @@ stability_ctx *stability_create_with(gallop_model *m, modes_method eigensolver, 
   }
   c->ss = static_solver_create(c->s, &c->opt, err, errlen);
   if (!c->ss) { stability_free(c); return NULL; }
+  if (cont_natural_init(&c->walk, c->s, c->ss, c->q, 0.0, CONT_WIND, 0.0, 1.0)) {
+    snprintf(err, errlen, "stability: out of memory");
+    stability_free(c);
+    return NULL;
+  }
+  c->walk.max_step = STABILITY_MAX_STEP;
+  c->walk.min_step = STABILITY_MIN_STEP;
+  c->walk.jump_min_step = STABILITY_JUMP_MINSTEP;
+  c->walk.accept_jumps = 1;
   return c;
 }
 
 void stability_free(stability_ctx *c)
 {
   if (!c) return;
+  cont_natural_free(&c->walk);
   if (c->ss) static_solver_free(c->ss);
   dae_free(c->d);
   system_free(c->s);
   free(c->q);
-  free(c->qprev);
   free(c);
 }
 
 int stability_move_to(stability_ctx *c, double W)
 {
-  const int nq = c->s->nq;
-  double *qt = malloc((size_t)nq * sizeof *qt);
-  if (!qt) { snprintf(c->err, sizeof c->err, "stability: out of memory"); return -1; }
-  double h = W - c->W;
-  if (fabs(h) > c->max_step) h = copysign(c->max_step, h);
-  const double hmin = 1e-6;
-  int rc = 0;
-  while (c->W != W) {
-    double Wt = c->W + h;
-    if ((h > 0 && Wt > W) || (h < 0 && Wt < W) || fabs(W - Wt) < 1e-12) Wt = W;
-    /* secant predictor from the last two states, else the current state */
-    const double dWp = c->W - c->Wprev;
-    for (int i = 0; i < nq; i++)
-      qt[i] = c->have_prev && fabs(dWp) > 1e-12 && fabs((Wt - c->W) / dWp) <= 4.0
-                  ? c->q[i] + (Wt - c->W) / dWp * (c->q[i] - c->qprev[i])
-                  : c->q[i];
-    static_result res;
-    const gallop_params p = { Wt, 1.0 };
-    int src = static_solver_solve(c->ss, qt, p, &res);
-    c->static_solves++;
-    if (src && c->have_prev) {          /* retry without the predictor */
-      memcpy(qt, c->q, (size_t)nq * sizeof *qt);
-      src = static_solver_solve(c->ss, qt, p, &res);
-      c->static_solves++;
-    }
-    if (src == 0) {
-      /* a jump to another branch: retry with a smaller step to pin it down */
-      double drot = 0.0;
-      for (int i = 0; i < nq; i++)
-        if (!c->s->is_trans[i] && fabs(qt[i] - c->q[i]) > drot) drot = fabs(qt[i] - c->q[i]);
-      if (drot > STABILITY_JUMP_ROT) {
-        if (fabs(Wt - c->W) > STABILITY_JUMP_MINSTEP) { h *= 0.5; continue; }
-        c->jumps++;
-        c->jump_W = Wt;
-      }
-      memcpy(c->qprev, c->q, (size_t)nq * sizeof *qt);
-      c->Wprev = c->W;
-      c->have_prev = 1;
-      memcpy(c->q, qt, (size_t)nq * sizeof *qt);
-      c->W = Wt;
-      h = W - c->W;
-      if (fabs(h) > c->max_step) h = copysign(c->max_step, h);
-      continue;
-    }
-    h *= 0.5;
-    if (fabs(h) < hmin) {
-      snprintf(c->err, sizeof c->err,
-               "stability: the static continuation failed (KINSOL, W = %.6g m/s, flag %d, from the "
-               "equilibrium at W = %.6g m/s): %s", Wt, res.kin_flag, c->W, res.message);
-      rc = 1;
-      break;
-    }
-  }
-  free(qt);
+  const long solves0 = c->walk.solves;
+  const int rc = cont_natural_step_to(&c->walk, W);
+  c->static_solves += c->walk.solves - solves0;
+  c->W = c->walk.mu;
+  c->jumps = c->walk.jumps;
+  c->jump_W = c->walk.jump_mu;
+  if (rc)
+    snprintf(c->err, sizeof c->err,
+             "stability: the static continuation failed (KINSOL, W = %.6g m/s, flag %d, from the "
+             "equilibrium at W = %.6g m/s): %.700s", c->walk.mu_failed, c->walk.kin_flag, c->W,
+             c->walk.message);
   return rc;
 }
 

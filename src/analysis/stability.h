@@ -19,12 +19,15 @@
 #ifndef GALLOP_STABILITY_H
 #define GALLOP_STABILITY_H
 
+#include "analysis/continuation.h"
 #include "analysis/static_solve.h"
 #include "damping.h"
 #include "modes.h"
 
-#define STABILITY_JUMP_ROT 0.5       /* rad */
-#define STABILITY_JUMP_MINSTEP 1e-3  /* m/s */
+#define STABILITY_MAX_STEP 0.5      /* m/s, largest continuation step       */
+#define STABILITY_MIN_STEP 1e-6      /* m/s, a failed corrector halves to this */
+#define STABILITY_JUMP_MINSTEP 1e-3  /* m/s, a jump persisting at this step is
+                                        accepted (continuation.h's rule)      */
 
 typedef struct {
   double W;             /* m/s                                              */
@@ -46,17 +49,15 @@ typedef struct {
   rayleigh_fit fit;
   double *q;            /* the current equilibrium, at wind speed W         */
   double W;
-  double *qprev;        /* the previous one (secant predictor), at Wprev    */
-  double Wprev;
-  int have_prev;
-  double max_step;      /* largest continuation step, m/s (default 0.5)     */
+  cont_natural walk;    /* the W-continuation that moves q (continuation.h),
+                           jumps accepted                                    */
   modes_method eigensolver; /* of the damping fit and of stability_at (modes.h;
                            default MODES_AUTO); may be changed between calls */
   long static_solves, eigen_solves;
   int jumps;            /* accepted steps where the state jumped (a fold of
-                           the natural-parameter branch): a nodal rotation
-                           changed by more than STABILITY_JUMP_ROT even with
-                           a step of STABILITY_JUMP_MINSTEP                  */
+                           the natural-parameter branch): continuation.h's
+                           branch-jump rule still held at a step of
+                           STABILITY_JUMP_MINSTEP                            */
   double jump_W;        /* the wind speed of the last one                   */
   char err[1024];       /* the last failure: which solver, where, which code */
 } stability_ctx;
