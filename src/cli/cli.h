@@ -45,6 +45,13 @@ modes_method cli_eigensolver(const char *val);
  * and amp; 0, or 2 after a usage message naming cmd. */
 int cli_mode_amplitude(const char *cmd, const char *arg, char *name, size_t len, double *amp);
 
+/* The start of `run` and `compare` on a mode (modes_start_motion) at the
+ * equilibrium q of d at W: dq, qd filled, mode_name (len) and *md set to the
+ * mode used.  0, or the exit status (2 missing name, 1 otherwise) after a
+ * message "gallop CMD: ..." on stderr. */
+int cli_start_on_mode(const char *cmd, gallop_dae *d, const double *q, double W, char *mode_name,
+                      size_t len, double amp, double *dq, double *qd, gallop_mode *md);
+
 /* Whether progress lines should be drawn (stderr is a terminal). */
 int cli_progress_enabled(void);
 

@@ -133,3 +133,16 @@ int cli_progress_enabled(void)
 {
   return isatty(STDERR_FILENO);
 }
+
+int cli_start_on_mode(const char *cmd, gallop_dae *d, const double *q, double W, char *mode_name,
+                      size_t len, double amp, double *dq, double *qd, gallop_mode *md)
+{
+  char err[1024];
+  const int rc = modes_start_motion(d, q, W, mode_name, amp, dq, qd, md, err, sizeof err);
+  if (rc) {
+    fprintf(stderr, "gallop %s: %s%s\n", cmd, err, rc == 2 ? " (gallop modes lists the modes)" : "");
+    return rc;
+  }
+  snprintf(mode_name, len, "%s", md->name);
+  return 0;
+}

@@ -191,13 +191,8 @@ int cmd_compare(int argc, char **argv)
   if (!dq || !qd) { status = 1; goto done; }
   if (amp != 0.0) {
     gallop_mode md;
-    const int rc = modes_start_motion(c->d, c->q, W, mode_name, amp, dq, qd, &md, err, sizeof err);
-    if (rc) {
-      fprintf(stderr, "gallop compare: %s%s\n", err, rc == 2 ? " (gallop modes lists the modes)" : "");
-      status = rc;
-      goto done;
-    }
-    snprintf(mode_name, sizeof mode_name, "%s", md.name);
+    status = cli_start_on_mode("compare", c->d, c->q, W, mode_name, sizeof mode_name, amp, dq, qd, &md);
+    if (status) goto done;
   }
   dyn_stations_init(&ref.st, s, c->q);
   h.st = ref.st;

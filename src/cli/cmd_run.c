@@ -150,13 +150,8 @@ int cmd_run(int argc, char **argv)
   double pert_freq = NAN, pert_sigma = NAN;
   if (amp != 0.0) {
     gallop_mode md;
-    const int rc = modes_start_motion(c->d, c->q, W, mode_name, amp, dq, qd, &md, err, sizeof err);
-    if (rc) {
-      fprintf(stderr, "gallop run: %s%s\n", err, rc == 2 ? " (gallop modes lists the modes)" : "");
-      status = rc;
-      goto done;
-    }
-    snprintf(mode_name, sizeof mode_name, "%s", md.name);
+    status = cli_start_on_mode("run", c->d, c->q, W, mode_name, sizeof mode_name, amp, dq, qd, &md);
+    if (status) goto done;
     pert_freq = md.freq_hz;
     pert_sigma = md.sigma;
   }
