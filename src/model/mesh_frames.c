@@ -1,6 +1,6 @@
 /*
- * mesh_frames.c -- element triads, nodal tangents, ice axes and tributary
- * lengths (see mesh_frames.h and model.h).
+ * mesh_frames.c -- element triads, nodal tangents and ice axes (see
+ * mesh_frames.h).
  */
 #include "model/mesh_frames.h"
 
@@ -8,7 +8,6 @@
 #include <stdlib.h>
 
 #include "core/so3.h"
-#include "model/model.h"
 
 /* Relative size below which two directions count as parallel. */
 static const double PARALLEL_TOL = 1e-8;
@@ -81,17 +80,4 @@ int mesh_ice_axis(const double t[3], const double d[3], double angle_deg,
   double n = vec3_norm(A0);
   for (int k = 0; k < 3; k++) A0[k] /= n;
   return 0;
-}
-
-void model_tributary_lengths(const gallop_model *m, double *len)
-{
-  for (int i = 0; i < m->nnodes; i++) len[i] = 0.0;
-  for (int e = 0; e < m->nelem; e++) {
-    int a = m->elem[2 * e], b = m->elem[2 * e + 1];
-    double c[3] = { m->X[3 * b] - m->X[3 * a], m->X[3 * b + 1] - m->X[3 * a + 1],
-                    m->X[3 * b + 2] - m->X[3 * a + 2] };
-    double L = vec3_norm(c);
-    len[a] += 0.5 * L;
-    len[b] += 0.5 * L;
-  }
 }

@@ -1,7 +1,8 @@
 /*
  * mesh_frames.h -- the reference frames derived from the geometry: element
- * triads E0, nodal tangents, the reference ice axes A0 and the tributary
- * lengths.  Pure geometry; the reader reports the errors.
+ * triads E0, nodal tangents and the reference ice axes A0 (the tributary
+ * lengths are model_geometry.c's, declared in model.h).  Pure geometry; the
+ * reader reports the errors.
  */
 #ifndef GALLOP_MESH_FRAMES_H
 #define GALLOP_MESH_FRAMES_H

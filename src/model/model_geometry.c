@@ -1,7 +1,8 @@
 /*
  * model_geometry.c -- the geometric part of the model reader: the cable
  * generator or explicit geometry, supports, loads, E0 and A0 (see
- * model_geometry.h; key names in docs/model-format.md).
+ * model_geometry.h; key names in docs/model-format.md), and the tributary
+ * lengths of the nodes (model.h).
  */
 #include "model/model_geometry.h"
 
@@ -391,4 +392,18 @@ int model_derive_frames(mk_ctx *c, const config_setting_t *root, gallop_model *m
    * runs along the tangent it then comes from section_axis instead. */
   free(t);
   return 0;
+}
+
+/* The basis of the lumped mass, gravity and eccentricity torque (model.h). */
+void model_tributary_lengths(const gallop_model *m, double *len)
+{
+  for (int i = 0; i < m->nnodes; i++) len[i] = 0.0;
+  for (int e = 0; e < m->nelem; e++) {
+    int a = m->elem[2 * e], b = m->elem[2 * e + 1];
+    double c[3] = { m->X[3 * b] - m->X[3 * a], m->X[3 * b + 1] - m->X[3 * a + 1],
+                    m->X[3 * b + 2] - m->X[3 * a + 2] };
+    double L = vec3_norm(c);
+    len[a] += 0.5 * L;
+    len[b] += 0.5 * L;
+  }
 }
