@@ -9,6 +9,7 @@
 #include <stdio.h>
 
 #include "analysis/modes.h"
+#include "analysis/stability.h"
 #include "model/model.h"
 
 int cmd_check(int argc, char **argv);
@@ -45,12 +46,23 @@ modes_method cli_eigensolver(const char *val);
  * and amp; 0, or 2 after a usage message naming cmd. */
 int cli_mode_amplitude(const char *cmd, const char *arg, char *name, size_t len, double *amp);
 
-/* The start of `run` and `compare` on a mode (modes_start_motion) at the
- * equilibrium q of d at W: dq, qd filled, mode_name (len) and *md set to the
- * mode used.  0, or the exit status (2 missing name, 1 otherwise) after a
- * message "gallop CMD: ..." on stderr. */
-int cli_start_on_mode(const char *cmd, gallop_dae *d, const double *q, double W, char *mode_name,
-                      size_t len, double amp, double *dq, double *qd, gallop_mode *md);
+/* The start shared by `run` and `compare`: the still-air equilibrium and
+ * Rayleigh fit (stability_create), the branch moved to W
+ * (stability_move_to), and with amp != 0 the motion of the mode MODE_NAME
+ * (or the least stable one; mode_name, len, receives the name used) from
+ * modes_start_motion, into dq, qd (nq each, zero when amp = 0).  0, or the
+ * exit status (2 for a missing mode name, 1 otherwise) after a message
+ * "gallop CMD: ..." on stderr; cli_start_free releases what was made either
+ * way. */
+typedef struct {
+  stability_ctx *c;
+  double *dq, *qd;
+  gallop_mode md;           /* the mode started on, when amp != 0 */
+} cli_start;
+
+int cli_start_run(const char *cmd, gallop_model *m, double W, char *mode_name, size_t len, double amp,
+                  cli_start *st);
+void cli_start_free(cli_start *st);
 
 /* Whether progress lines should be drawn (stderr is a terminal). */
 int cli_progress_enabled(void);

@@ -134,15 +134,35 @@ int cli_progress_enabled(void)
   return isatty(STDERR_FILENO);
 }
 
-int cli_start_on_mode(const char *cmd, gallop_dae *d, const double *q, double W, char *mode_name,
-                      size_t len, double amp, double *dq, double *qd, gallop_mode *md)
+int cli_start_run(const char *cmd, gallop_model *m, double W, char *mode_name, size_t len, double amp,
+                  cli_start *st)
 {
   char err[1024];
-  const int rc = modes_start_motion(d, q, W, mode_name, amp, dq, qd, md, err, sizeof err);
+  memset(st, 0, sizeof *st);
+  st->c = stability_create(m, err, sizeof err);
+  if (!st->c) { fprintf(stderr, "gallop %s: %s\n", cmd, err); return 1; }
+  stability_ctx *c = st->c;
+  if (stability_move_to(c, W)) {
+    fprintf(stderr, "gallop %s: static equilibrium at W = %g m/s: %s\n", cmd, W, c->err);
+    return 1;
+  }
+  st->dq = calloc((size_t)c->s->nq, sizeof *st->dq);
+  st->qd = calloc((size_t)c->s->nq, sizeof *st->qd);
+  if (!st->dq || !st->qd) { fprintf(stderr, "gallop %s: out of memory\n", cmd); return 1; }
+  if (amp == 0.0) return 0;
+  const int rc = modes_start_motion(c->d, c->q, W, mode_name, amp, st->dq, st->qd, &st->md, err, sizeof err);
   if (rc) {
     fprintf(stderr, "gallop %s: %s%s\n", cmd, err, rc == 2 ? " (gallop modes lists the modes)" : "");
     return rc;
   }
-  snprintf(mode_name, len, "%s", md->name);
+  snprintf(mode_name, len, "%s", st->md.name);
   return 0;
+}
+
+void cli_start_free(cli_start *st)
+{
+  free(st->dq);
+  free(st->qd);
+  stability_free(st->c);
+  memset(st, 0, sizeof *st);
 }

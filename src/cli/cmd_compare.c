@@ -173,27 +173,14 @@ int cmd_compare(int argc, char **argv)
   if (!m) return 1;
   if (isnan(W)) W = m->wind_speed;
   if (isnan(J)) J = m->rotary_inertia;
-  char err[1024];
-  stability_ctx *c = stability_create(m, err, sizeof err);
-  if (!c) { fprintf(stderr, "gallop compare: %s\n", err); model_free(m); return 1; }
   int status = 0;
-  double *dq = NULL, *qd = NULL;
   qhist ref = { 0 }, h = { 0 };
   FILE *f = NULL;
-  if (stability_move_to(c, W)) {
-    fprintf(stderr, "gallop compare: static equilibrium at W = %g m/s: %s\n", W, c->err);
-    status = 1;
-    goto done;
-  }
+  cli_start start;
+  if ((status = cli_start_run("compare", m, W, mode_name, sizeof mode_name, amp, &start))) goto done;
+  stability_ctx *c = start.c;
   gallop_system *s = c->s;
-  dq = calloc((size_t)s->nq, sizeof *dq);
-  qd = calloc((size_t)s->nq, sizeof *qd);
-  if (!dq || !qd) { status = 1; goto done; }
-  if (amp != 0.0) {
-    gallop_mode md;
-    status = cli_start_on_mode("compare", c->d, c->q, W, mode_name, sizeof mode_name, amp, dq, qd, &md);
-    if (status) goto done;
-  }
+  const double *dq = start.dq, *qd = start.qd;
   dyn_stations_init(&ref.st, s, c->q);
   h.st = ref.st;
 
@@ -271,9 +258,7 @@ done:
   if (f) fclose(f);
   free(ref.h);
   free(h.h);
-  free(dq);
-  free(qd);
-  stability_free(c);
+  cli_start_free(&start);
   model_free(m);
   return status;
 }

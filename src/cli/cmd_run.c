@@ -123,10 +123,7 @@ int cmd_run(int argc, char **argv)
   if (isnan(J)) J = m->rotary_inertia;
   if (J < 0.0) { fprintf(stderr, "gallop run: --rotary-inertia must be >= 0\n"); model_free(m); return 2; }
   char err[1024];
-  stability_ctx *c = stability_create(m, err, sizeof err);
-  if (!c) { fprintf(stderr, "gallop run: %s\n", err); model_free(m); return 1; }
   int status = 0;
-  double *dq = NULL, *qd = NULL;
   dyn_problem p;
   memset(&p, 0, sizeof p);
   FILE *f = NULL;
@@ -135,26 +132,14 @@ int cmd_run(int argc, char **argv)
   out_run extra;
   memset(&extra, 0, sizeof extra);
   int extra_open = 0;
-  if (stability_move_to(c, W)) {
-    fprintf(stderr, "gallop run: static equilibrium at W = %g m/s: %s\n", W, c->err);
-    status = 1;
-    goto done;
-  }
+  /* the start: equilibrium at W, the mode's motion */
+  cli_start start;
+  if ((status = cli_start_run("run", m, W, mode_name, sizeof mode_name, amp, &start))) goto done;
+  stability_ctx *c = start.c;
   gallop_system *s = c->s;
-  dq = calloc((size_t)s->nq, sizeof *dq);
-  qd = calloc((size_t)s->nq, sizeof *qd);
-  if (!dq || !qd) { status = 1; goto done; }
-
-  /* the perturbation */
+  double *dq = start.dq, *qd = start.qd;
   const char *source = "eigenmode of the linearization at W (modes.h): x = AMP Re(phi), x' = AMP Re(s phi)";
-  double pert_freq = NAN, pert_sigma = NAN;
-  if (amp != 0.0) {
-    gallop_mode md;
-    status = cli_start_on_mode("run", c->d, c->q, W, mode_name, sizeof mode_name, amp, dq, qd, &md);
-    if (status) goto done;
-    pert_freq = md.freq_hz;
-    pert_sigma = md.sigma;
-  }
+  const double pert_freq = amp != 0.0 ? start.md.freq_hz : NAN, pert_sigma = amp != 0.0 ? start.md.sigma : NAN;
 
   if (dyn_problem_init(&p, s, W, J, c->q, dq, qd, err, sizeof err)) {
     fprintf(stderr, "gallop run: %s\n", err);
@@ -239,9 +224,7 @@ done:
   station_set_free(&chosen);
   if (f && fclose(f)) status = status ? status : 1;
   dyn_problem_free(&p);
-  free(dq);
-  free(qd);
-  stability_free(c);
+  cli_start_free(&start);
   model_free(m);
   return status;
 }
