@@ -5,9 +5,9 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "../core/so3.h"
-#include "../model/cable_theory.h"
-#include "../system/system.h"
+#include "core/so3.h"
+#include "model/cable_theory.h"
+#include "system/system.h"
 #include "cli.h"
 
 int cmd_check(int argc, char **argv)

@@ -15,8 +15,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../analysis/stability.h"
-#include "../model/cable_theory.h"
+#include "analysis/stability.h"
+#include "model/cable_theory.h"
 #include "cli.h"
 #include "out_modes.h"
 

@@ -15,7 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../analysis/onset.h"
+#include "analysis/onset.h"
 #include "cli.h"
 
 static int parse_pair(const char *opt, const char *val, double *a, double *b)

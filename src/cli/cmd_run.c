@@ -29,8 +29,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../analysis/dynamics.h"
-#include "../analysis/stability.h"
+#include "analysis/dynamics.h"
+#include "analysis/stability.h"
 #include "cli.h"
 #include "out_run.h"
 #include "out_stations.h"

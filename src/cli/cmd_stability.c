@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../analysis/stability.h"
+#include "analysis/stability.h"
 #include "cli.h"
 
 int cmd_stability(int argc, char **argv)

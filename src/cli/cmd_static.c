@@ -7,10 +7,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../analysis/cable_measures.h"
-#include "../analysis/static_solve.h"
-#include "../io/vtk_write.h"
-#include "../system/jacobian_check.h"
+#include "analysis/cable_measures.h"
+#include "analysis/static_solve.h"
+#include "io/vtk_write.h"
+#include "system/jacobian_check.h"
 #include "cli.h"
 #include "cmd_static_paths.h"
 #include "out_forces.h"

@@ -19,8 +19,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../analysis/onset.h"
-#include "../analysis/sweep.h"
+#include "analysis/onset.h"
+#include "analysis/sweep.h"
 #include "cli.h"
 
 static const char sweep_usage[] =
