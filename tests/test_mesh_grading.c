@@ -15,7 +15,7 @@
 
 #include "analysis/cable_measures.h"
 #include "core/so3.h"
-#include "model/irvine.h"
+#include "model/cable_theory.h"
 #include "test_util.h"
 
 Test(mesh_grading, nodes_are_graded_and_on_the_catenary)

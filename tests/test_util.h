@@ -5,6 +5,8 @@
 #ifndef GALLOP_TEST_UTIL_H
 #define GALLOP_TEST_UTIL_H
 
+#include "analysis/modes.h"
+#include "analysis/stability.h"
 #include "analysis/static_solve.h"
 #include "model/model.h"
 #include "system/system.h"
@@ -34,6 +36,11 @@ gallop_model *tu_read_variant(const char *path, int n, const char *const *kv);
 
 /* The same, returning NULL with model_read's message when it does not read. */
 gallop_model *tu_try_variant(const char *path, int n, const char *const *kv, char *err, size_t errlen);
+
+/* The Rayleigh fit of c, checked on the still-air damped modes mr: the
+ * model's ratio at its two named modes, a/(2w) + b w/2 at the ten lowest
+ * oscillatory ones (1e-3 relative), all decaying; logs the named ones. */
+void tu_expect_rayleigh_ratios(const stability_ctx *c, const modes_result *mr);
 
 /* A reproducible pseudo-random number in [-0.5, 0.5). */
 double tu_rand(unsigned long *state);

@@ -8,8 +8,9 @@
 
 #include <stdio.h>
 
-#include "../analysis/modes.h"
-#include "../model/model.h"
+#include "analysis/modes.h"
+#include "analysis/stability.h"
+#include "model/model.h"
 
 int cmd_check(int argc, char **argv);
 int cmd_static(int argc, char **argv);
@@ -44,6 +45,24 @@ modes_method cli_eigensolver(const char *val);
 /* Parse MODE:AMPLITUDE (e.g. out-of-plane-1:0.01) into name (len bytes)
  * and amp; 0, or 2 after a usage message naming cmd. */
 int cli_mode_amplitude(const char *cmd, const char *arg, char *name, size_t len, double *amp);
+
+/* The start shared by `run` and `compare`: the still-air equilibrium and
+ * Rayleigh fit (stability_create), the branch moved to W
+ * (stability_move_to), and with amp != 0 the motion of the mode MODE_NAME
+ * (or the least stable one; mode_name, len, receives the name used) from
+ * modes_start_motion, into dq, qd (nq each, zero when amp = 0).  0, or the
+ * exit status (2 for a missing mode name, 1 otherwise) after a message
+ * "gallop CMD: ..." on stderr; cli_start_free releases what was made either
+ * way. */
+typedef struct {
+  stability_ctx *c;
+  double *dq, *qd;
+  gallop_mode md;           /* the mode started on, when amp != 0 */
+} cli_start;
+
+int cli_start_run(const char *cmd, gallop_model *m, double W, char *mode_name, size_t len, double amp,
+                  cli_start *st);
+void cli_start_free(cli_start *st);
 
 /* Whether progress lines should be drawn (stderr is a terminal). */
 int cli_progress_enabled(void);

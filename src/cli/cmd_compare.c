@@ -27,8 +27,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../analysis/dynamics.h"
-#include "../analysis/stability.h"
+#include "analysis/dynamics.h"
+#include "analysis/stability.h"
 #include "cli.h"
 
 #define MAX_TOLS 16
@@ -173,41 +173,14 @@ int cmd_compare(int argc, char **argv)
   if (!m) return 1;
   if (isnan(W)) W = m->wind_speed;
   if (isnan(J)) J = m->rotary_inertia;
-  char err[1024];
-  stability_ctx *c = stability_create(m, err, sizeof err);
-  if (!c) { fprintf(stderr, "gallop compare: %s\n", err); model_free(m); return 1; }
   int status = 0;
-  double *dq = NULL, *qd = NULL;
   qhist ref = { 0 }, h = { 0 };
   FILE *f = NULL;
-  if (stability_move_to(c, W)) {
-    fprintf(stderr, "gallop compare: static equilibrium at W = %g m/s: %s\n", W, c->err);
-    status = 1;
-    goto done;
-  }
+  cli_start start;
+  if ((status = cli_start_run("compare", m, W, mode_name, sizeof mode_name, amp, &start))) goto done;
+  stability_ctx *c = start.c;
   gallop_system *s = c->s;
-  dq = calloc((size_t)s->nq, sizeof *dq);
-  qd = calloc((size_t)s->nq, sizeof *qd);
-  if (!dq || !qd) { status = 1; goto done; }
-  if (amp != 0.0) {
-    modes_result mr;
-    if (modes_compute(c->d, c->q, W, 0, &mr, err, sizeof err)) {
-      fprintf(stderr, "gallop compare: modes at W = %g m/s: %s\n", W, err);
-      status = 1;
-      goto done;
-    }
-    char why[512];
-    const int k = modes_start_mode(&mr, mode_name, why, sizeof why);
-    if (k < 0) {
-      fprintf(stderr, "gallop compare: at W = %g m/s: %s\n", W, why);
-      modes_result_free(&mr);
-      status = 2;
-      goto done;
-    }
-    snprintf(mode_name, sizeof mode_name, "%s", mr.modes[k].name);
-    modes_initial_motion(&mr, k, amp, dq, qd);
-    modes_result_free(&mr);
-  }
+  const double *dq = start.dq, *qd = start.qd;
   dyn_stations_init(&ref.st, s, c->q);
   h.st = ref.st;
 
@@ -285,9 +258,7 @@ done:
   if (f) fclose(f);
   free(ref.h);
   free(h.h);
-  free(dq);
-  free(qd);
-  stability_free(c);
+  cli_start_free(&start);
   model_free(m);
   return status;
 }

@@ -7,13 +7,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../analysis/cable_measures.h"
-#include "../analysis/static_solve.h"
-#include "../io/vtk_write.h"
-#include "../system/jacobian_check.h"
+#include "analysis/cable_measures.h"
+#include "analysis/static_solve.h"
+#include "io/vtk_write.h"
+#include "system/jacobian_check.h"
 #include "cli.h"
+#include "cmd_static_paths.h"
 #include "out_forces.h"
-#include "static_paths.h"
 
 /* Tolerance on the relative FD error that --check-jacobian calls a pass. */
 #define JACOBIAN_TOL 1e-6

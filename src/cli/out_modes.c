@@ -8,8 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../io/mode_shapes.h"
-#include "../io/vtk_write.h"
+#include "io/mode_shapes.h"
+#include "io/vtk_write.h"
 #include "cli.h"
 
 int out_modes_select(const modes_result *r, const char *names, int count, int *which)

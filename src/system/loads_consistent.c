@@ -6,7 +6,7 @@
 
 #include <math.h>
 
-#include "../core/so3.h"
+#include "core/so3.h"
 
 int loads_consistent_arc(const gallop_model *m, int e, double t1[3], double t2[3])
 {

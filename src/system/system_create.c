@@ -14,8 +14,8 @@
 #include <math.h>
 #include <string.h>
 
-#include "../core/so3.h"
-#include "loads_consistent.h"
+#include "core/so3.h"
+#include "system/loads_consistent.h"
 
 /* Sorted, unique neighbour lists (each node is its own neighbour). */
 typedef struct {

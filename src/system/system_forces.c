@@ -11,11 +11,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../core/so3.h"
-#include "../elements/aero_element.h"
-#include "../elements/beam_corot.h"
-#include "../elements/eccentricity.h"
-#include "loads_consistent.h"
+#include "core/so3.h"
+#include "elements/aero_element.h"
+#include "elements/beam_corot.h"
+#include "elements/eccentricity.h"
+#include "system/loads_consistent.h"
 
 /* Beyond this the rotation vector parametrization is near its singularity. */
 #define THETA_LIMIT (0.9 * M_PI)
