@@ -32,6 +32,13 @@ void cont_options_default(cont_options *o)
   o->target_iters = 4;
 }
 
+int cont_grid_points(double A, double B, double S)
+{
+  if (!isfinite(A) || !isfinite(B) || !isfinite(S) || !(S > 0.0) || B < A) return -1;
+  const double n = floor((B - A) / S + 1e-9) + 1.0;
+  return n <= CONT_MAX_GRID ? (int)n : -1;
+}
+
 static gallop_params params_at(const cont_options *o, double mu)
 {
   gallop_params p;
@@ -83,7 +90,7 @@ static int run_natural(gallop_system *s, double *q, const cont_options *o, cont_
 {
   const int n = s->nq;
   const double dir = o->stop >= o->start ? 1.0 : -1.0, step = fabs(o->step);
-  const int ngrid = (int)floor(fabs(o->stop - o->start) / step + 1e-9);
+  const int ngrid = cont_grid_points(fmin(o->start, o->stop), fmax(o->start, o->stop), step) - 1;
   static_options so;
   static_options_default(&so);
   static_solver *ss = static_solver_create(s, &so, res->message, sizeof res->message);
@@ -91,6 +98,8 @@ static int run_natural(gallop_system *s, double *q, const cont_options *o, cont_
   double *qpred = malloc((size_t)n * sizeof *qpred), *us = malloc((size_t)n * sizeof *us);
   double *fs = malloc((size_t)n * sizeof *fs);
   if (!ss || !qprev || !qtry || !qpred || !us || !fs) {
+    if (ss) snprintf(res->message, sizeof res->message, "natural-parameter continuation: out of memory");
+    res->failed = 1;
     static_solver_free(ss);
     free(qprev); free(qtry); free(qpred); free(us); free(fs);
     return 1;
@@ -275,19 +284,20 @@ static int run_arclength(gallop_system *s, double *q, const cont_options *o, con
   const int n = s->nq;
   const double dir = o->stop >= o->start ? 1.0 : -1.0, step = fabs(o->step);
   bordered b;
+  memset(&b, 0, sizeof b);   /* freed on every path, even before bordered_init */
   double *z = malloc(((size_t)n + 1) * sizeof *z), *zold = malloc(((size_t)n + 1) * sizeof *zold);
   double *zt = malloc(((size_t)n + 1) * sizeof *zt);
   double *fs = malloc(((size_t)n + 1) * sizeof *fs), *us = malloc(((size_t)n + 1) * sizeof *us);
   newton_kinsol *nk = NULL;
   int rc = 0;
   if (!z || !zold || !zt || !fs || !us || bordered_init(&b, s, o)) {
-    snprintf(res->message, sizeof res->message, "out of memory");
-    rc = 1;
+    snprintf(res->message, sizeof res->message, "arclength continuation: out of memory");
+    res->failed = 1;
     goto out;
   }
   nk = nk_create(n + 1, b.nnz, b.colptr, b.rowind, bordered_residual, bordered_jacobian, &b, 30, 1e-8,
                  res->message, sizeof res->message);
-  if (!nk) { rc = 1; goto out; }
+  if (!nk) { res->failed = 1; goto out; }
 
   cont_point pt = { o->start, 0, 0, 0 };
   rc = cb && cb(s, q, &pt, user);
@@ -300,7 +310,7 @@ static int run_arclength(gallop_system *s, double *q, const cont_options *o, con
     static_options so;
     static_options_default(&so);
     static_solver *ss = static_solver_create(s, &so, res->message, sizeof res->message);
-    if (!ss) { rc = 1; goto out; }
+    if (!ss) { res->failed = 1; goto out; }
     static_result sr;
     memset(&sr, 0, sizeof sr);
     memcpy(zt, z, ((size_t)n + 1) * sizeof *z);
@@ -397,8 +407,15 @@ out:
 int continuation_run(gallop_system *s, double *q, const cont_options *o, cont_callback cb,
                      void *user, cont_result *res)
 {
-  if (!(fabs(o->step) > 0.0)) {
-    snprintf(res->message, sizeof res->message, "continuation: the step must be non-zero");
+  if (!(fabs(o->step) > 0.0) || !isfinite(o->step) || !isfinite(o->start) || !isfinite(o->stop)) {
+    snprintf(res->message, sizeof res->message, "continuation: the range must be finite and the step non-zero");
+    res->failed = 1;
+    return 1;
+  }
+  if (cont_grid_points(fmin(o->start, o->stop), fmax(o->start, o->stop), fabs(o->step)) < 0) {
+    snprintf(res->message, sizeof res->message,
+             "continuation: %g to %g in steps of %g is more than %d points", o->start, o->stop,
+             fabs(o->step), CONT_MAX_GRID);
     res->failed = 1;
     return 1;
   }

@@ -54,6 +54,15 @@ typedef struct {
 
 void cont_options_default(cont_options *o);
 
+/* Every grid A, A + S, ... <= B of this code (continuation, stability,
+ * onset, sweep) has at most this many points: the count is an int. */
+#define CONT_MAX_GRID 1000000
+
+/* The points of the grid A, A + S, ..., B (a 1e-9 slack lets a decimal step
+ * reach B), or -1 when A, B or S is not finite, S <= 0, B < A, or there
+ * would be more than CONT_MAX_GRID points. */
+int cont_grid_points(double A, double B, double S);
+
 /* q: on entry an equilibrium at mu = start (see cont_initial_state, which
  * also zeroes res; otherwise zero res first); on exit the last converged
  * state.  Returns 0, or 1 if a corrector failed for good (see res). */

@@ -302,6 +302,16 @@ int dyn_run(const dyn_integrator_type *T, dyn_problem *p, const dyn_options *o,
              "(massless rotations make the equations a DAE; use ida)", T->name);
     return 1;
   }
+  /* a row count that fits in memory and time; inf or 1e-300 never ends */
+  if (!isfinite(o->duration) || !(o->duration > 0.0) || !isfinite(o->output_step) || !(o->output_step > 0.0) ||
+      o->duration / o->output_step > DYN_MAX_ROWS) {
+    res->failed = 1;
+    res->rc = -1;
+    snprintf(res->message, sizeof res->message,
+             "%s: the duration (%g s) and output step (%g s) must be finite and > 0, with at most %g output "
+             "rows (duration / output step)", T->name, o->duration, o->output_step, (double)DYN_MAX_ROWS);
+    return 1;
+  }
   void *st = NULL;
   char err[400] = "";
   p->assembly_rc = 0;
@@ -330,7 +340,8 @@ int dyn_run(const dyn_integrator_type *T, dyn_problem *p, const dyn_options *o,
       res->failed = 1;
       const char *why = p->assembly_rc == 2 ? "; a nodal rotation vector reached |theta| > 0.9 pi "
                                               "(the rotation-vector parametrization is near its singularity)"
-                      : p->assembly_rc == 1 ? "; an element's local rotation got close to pi" : "";
+                      : p->assembly_rc == 1 ? "; an element's local rotation got close to pi"
+                      : p->assembly_rc == 3 ? "; the forces or tangents were not finite (overflow or NaN)" : "";
       snprintf(res->message, sizeof res->message,
                "%s failed at t = %.9g s (W = %g m/s) with return code %d (%s)%s", T->name, t, p->W, rc, name,
                why);

@@ -160,6 +160,9 @@ typedef struct {
   char message[512];        /* on failure: which solver, at which t, which code */
 } dyn_result;
 
+/* The most output rows of one run (duration / output_step). */
+#define DYN_MAX_ROWS 10000000
+
 /* Run T on p for o->duration, calling out at every output step.  Returns 0,
  * or nonzero on failure (message in res->message; rows written so far are
  * kept by the caller's out). */

@@ -132,6 +132,20 @@ int nk_solve(newton_kinsol *nk, double *u, const double *uscale, const double *f
   memcpy(N_VGetArrayPointer(nk->u), u, bytes);
   memcpy(N_VGetArrayPointer(nk->us), uscale, bytes);
   memcpy(N_VGetArrayPointer(nk->fs), fscale, bytes);
+  /* A zero, negative or non-finite scale would make any residual look
+   * converged (an overflowing load or stiffness gives fscale = 1/inf = 0). */
+  for (sunindextype i = 0; i < nk->n; i++)
+    if (!(fscale[i] > 0.0) || !isfinite(fscale[i]) || !(uscale[i] > 0.0) || !isfinite(uscale[i]) ||
+        !isfinite(u[i])) {
+      rep->iters = 0;
+      rep->jac_evals = 0;
+      rep->flag = 0;
+      rep->fnorm = NAN;
+      snprintf(rep->why, sizeof rep->why,
+               "the %s is not finite and positive at unknown %ld (a load or stiffness overflows)",
+               isfinite(u[i]) ? "residual or state scale" : "start state", (long)i);
+      return 1;
+    }
   const long jac0 = nk->jac_evals;
   double *u0 = malloc(bytes);
   if (!u0) { snprintf(rep->why, sizeof rep->why, "out of memory"); return 1; }
@@ -155,7 +169,11 @@ int nk_solve(newton_kinsol *nk, double *u, const double *uscale, const double *f
     rep->fnorm = INFINITY;
     if (nk->G(u, nk->f, nk->user) == 0) {
       rep->fnorm = 0.0;
-      for (sunindextype i = 0; i < nk->n; i++) rep->fnorm = fmax(rep->fnorm, fabs(nk->f[i] * fscale[i]));
+      for (sunindextype i = 0; i < nk->n; i++) {
+        /* not fmax: fmax(x, NaN) = x would drop a NaN from the norm */
+        const double a = fabs(nk->f[i] * fscale[i]);
+        if (!(a <= rep->fnorm)) rep->fnorm = isnan(a) ? INFINITY : a;
+      }
     }
     if (rep->fnorm <= 10.0 * nk->ftol) break;
   }

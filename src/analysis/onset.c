@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "../model/mesh_cable.h"
+#include "continuation.h"
 #include "../model/mesh_frames.h"
 
 void onset_options_default(onset_options *o)
@@ -135,11 +136,12 @@ static int locate(stability_ctx *c, const onset_options *o, const stability_poin
 int onset_find(stability_ctx *c, const onset_options *o, onset_result *res)
 {
   memset(res, 0, sizeof *res);
-  if (!(o->step > 0) || o->B < o->A || o->A < 0) {
-    snprintf(c->err, sizeof c->err, "onset: bad wind range %g:%g (step %g)", o->A, o->B, o->step);
+  const int n = o->A >= 0 ? cont_grid_points(o->A, o->B, o->step) : -1;
+  if (n < 0) {
+    snprintf(c->err, sizeof c->err, "onset: bad wind range %g:%g (step %g; at most %d points)", o->A, o->B,
+             o->step, CONT_MAX_GRID);
     return -1;
   }
-  const int n = (int)floor((o->B - o->A) / o->step + 1e-9) + 1;
   res->sweep = calloc((size_t)n, sizeof *res->sweep);
   if (!res->sweep) { snprintf(c->err, sizeof c->err, "onset: out of memory"); return -1; }
   for (int k = 0; k < n; k++) {

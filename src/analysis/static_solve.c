@@ -25,6 +25,7 @@ struct static_solver {
   gallop_params p;
   newton_kinsol *nk;
   double *fscale, *uscale;
+  int assembly_rc;          /* last nonzero system_forces code, for the message */
 };
 
 void static_options_default(static_options *o)
@@ -74,7 +75,9 @@ void static_scales(const gallop_system *s, double W, double ftol, double *fscale
 static int residual(const double *q, double *r, void *data)
 {
   static_solver *ss = data;
-  return system_forces(ss->sys, q, NULL, ss->p, r, NULL, NULL, NULL) ? 1 : 0;
+  const int rc = system_forces(ss->sys, q, NULL, ss->p, r, NULL, NULL, NULL);
+  if (rc) ss->assembly_rc = rc;
+  return rc ? 1 : 0;
 }
 
 static int jacobian(const double *q, double *K, void *data)
@@ -82,7 +85,9 @@ static int jacobian(const double *q, double *K, void *data)
   static_solver *ss = data;
   gallop_system *s = ss->sys;
   double *r = ss->fscale + s->nq;   /* scratch behind the scales */
-  return system_forces(s, q, NULL, ss->p, r, K, NULL, NULL) ? 1 : 0;
+  const int rc = system_forces(s, q, NULL, ss->p, r, K, NULL, NULL);
+  if (rc) ss->assembly_rc = rc;
+  return rc ? 1 : 0;
 }
 
 static_solver *static_solver_create(gallop_system *s, const static_options *o, char *err, size_t errlen)
@@ -117,6 +122,7 @@ int static_solver_solve(static_solver *ss, double *q, gallop_params p, static_re
   if (!q0) { snprintf(res->message, sizeof res->message, "out of memory"); return 1; }
   memcpy(q0, q, bytes);
   ss->p = p;
+  ss->assembly_rc = 0;
   static_scales(s, p.W, ss->opt.ftol, ss->fscale, ss->uscale);
   nk_report rep;
   const int rc = nk_solve(ss->nk, q, ss->uscale, ss->fscale, &rep);
@@ -128,8 +134,9 @@ int static_solver_solve(static_solver *ss, double *q, gallop_params p, static_re
   res->fnorm = rep.fnorm;
   if (rc) {
     memcpy(q, q0, bytes);
-    snprintf(res->message, sizeof res->message, "KINSOL failed at W = %g m/s, load factor %g: %s", p.W,
-             p.lambda, rep.why);
+    snprintf(res->message, sizeof res->message, "KINSOL failed at W = %g m/s, load factor %g: %s%s", p.W,
+             p.lambda, rep.why,
+             ss->assembly_rc == 3 ? " (the forces or tangents were not finite: an input overflows)" : "");
   }
   free(q0);
   return rc;
@@ -185,6 +192,10 @@ int static_solve(gallop_system *s, double *q, double W, const static_options *o,
   char err[256];
   memset(res, 0, sizeof *res);
   res->W = W;
+  if (!isfinite(W)) {
+    snprintf(res->message, sizeof res->message, "the wind speed must be finite (got %g)", W);
+    return 1;
+  }
   static_solver *ss = static_solver_create(s, o, err, sizeof err);
   if (!ss) { snprintf(res->message, sizeof res->message, "%s", err); return 1; }
   /* The loads at once (in load steps); failing that in wind, the model's

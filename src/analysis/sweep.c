@@ -30,6 +30,7 @@ void sweep_options_default(sweep_options *o)
   o->seed_amplitude = 0.01;
   o->qp_tol = 0.01;
   o->keep_cycles = 2;
+  o->interrupted = NULL;
 }
 
 struct sweep_ctx {
@@ -70,6 +71,7 @@ typedef struct {
   int dom;
   int seeded;               /* started from a seed                             */
   double *ylast;
+  int interrupted;          /* o->interrupted stopped the run                  */
 } monitor;
 
 static int push_sample(monitor *mo, double t, double y, double z)
@@ -220,6 +222,10 @@ static int decide(const sweep_options *o, const stream *s, sweep_state *state, i
 static int monitor_row(void *ctx, double t, const double *y)
 {
   monitor *mo = ctx;
+  if (mo->o->interrupted && mo->o->interrupted()) {
+    mo->interrupted = 1;
+    return 1;
+  }
   double h[5];
   dyn_stations_eval(&mo->st, y, h);
   memcpy(mo->ylast, y, (size_t)mo->c->n * sizeof *y);
@@ -244,6 +250,10 @@ static int monitor_row(void *ctx, double t, const double *y)
 
 sweep_ctx *sweep_create(gallop_model *m, const sweep_options *o, char *err, size_t errlen)
 {
+  if (o->cycles < 1 || o->cycles > SWEEP_MAX_CYCLES || o->keep_cycles < 0 || o->keep_cycles > SWEEP_MAX_CYCLES) {
+    snprintf(err, errlen, "sweep: cycles must lie within [1, %d] (got %d)", SWEEP_MAX_CYCLES, o->cycles);
+    return NULL;
+  }
   sweep_ctx *c = calloc(1, sizeof *c);
   if (!c) { snprintf(err, errlen, "sweep: out of memory"); return NULL; }
   c->o = *o;
@@ -377,6 +387,9 @@ int sweep_speed(sweep_ctx *c, double W, int direction, sweep_point *pt, char *er
   if (rc) {
     snprintf(err, errlen, "W = %g m/s: %s", W, res.message);
     status = 1;
+  } else if (mo.interrupted) {
+    snprintf(err, errlen, "W = %g m/s: interrupted at t = %.6g s", W, res.t);
+    status = 2;
   } else {
     pt->t_end = res.t;
     pt->steps = res.stats.steps;

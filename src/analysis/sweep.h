@@ -64,7 +64,12 @@ typedef struct {
   double seed_amplitude;    /* m, perturbation from rest (0.01)                 */
   double qp_tol;            /* quasi-periodic mean drift (0.01)                 */
   int keep_cycles;          /* cycles of trajectory kept for the caller (2)    */
+  int (*interrupted)(void); /* polled at every sample: nonzero stops the speed
+                               (sweep_speed returns 2); NULL: never          */
 } sweep_options;
+
+/* The largest cycles N (the beat test looks at 6 N cycles). */
+#define SWEEP_MAX_CYCLES 10000
 
 void sweep_options_default(sweep_options *o);
 
@@ -97,8 +102,9 @@ sweep_ctx *sweep_create(gallop_model *m, const sweep_options *o, char *err, size
 void sweep_free(sweep_ctx *c);
 /* Forget the carried state: the next speed starts from a seed. */
 void sweep_reset(sweep_ctx *c);
-/* One speed, started from the state left by the previous call.  0, or
- * nonzero (static or integrator failure) with the reason in err. */
+/* One speed, started from the state left by the previous call.  0, 1
+ * (static or integrator failure) with the reason in err, or 2 when
+ * o->interrupted stopped it (pt is then not a result). */
 int sweep_speed(sweep_ctx *c, double W, int direction, sweep_point *pt, char *err, size_t errlen);
 /* The stability context (static state at the last W). */
 stability_ctx *sweep_stability(sweep_ctx *c);

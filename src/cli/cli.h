@@ -23,13 +23,44 @@ int cmd_sweep(int argc, char **argv);
 /* Read a model or print the reader's message and return NULL. */
 gallop_model *cli_read_model(const char *path);
 
-/* Open FILE for CSV output and write FILE.meta recording the command line,
- * the model and the library versions.  NULL (with a message) on failure. */
+/* cli_output.c: checked writes.  cli_csv_open opens FILE for CSV output,
+ * writes the header and, beside a regular file, FILE.meta recording the
+ * command line and the library versions; NULL (with a message) on failure.
+ * cli_flush (after each row) and cli_close (at the end; NULL is fine)
+ * return 0, or -1 after a message naming the file and the system's reason;
+ * cli_stdout_finish the same for the summary on stdout. */
 FILE *cli_csv_open(const char *path, const char *header, int argc, char **argv);
+int cli_flush(FILE *f);
+int cli_close(FILE *f);
+int cli_stdout_finish(void);
 
-/* Parse a double / int option value or exit with a message naming it. */
+/* cli_output.c: SIGINT and SIGTERM set a flag (a second one kills) that the
+ * row-by-row commands poll between rows: cli_interrupted is 0 or the
+ * signal, cli_interrupt_status 0 or 128 + signal (the exit status),
+ * cli_signal_name "SIGINT" or "SIGTERM". */
+void cli_signals_install(void);
+int cli_interrupted(void);
+int cli_interrupt_status(void);
+const char *cli_signal_name(void);
+
+/* Parse a double / int option value or exit (status 2) with a message
+ * naming it.  A double must be finite: "nan" and "inf" are refused. */
 double cli_double(const char *opt, const char *val);
 int cli_int(const char *opt, const char *val);
+/* The same within [lo, hi] (unit: for the message, may be ""). */
+double cli_double_in(const char *opt, const char *val, double lo, double hi, const char *unit);
+int cli_int_in(const char *opt, const char *val, int lo, int hi);
+/* A finite value > 0. */
+double cli_positive(const char *opt, const char *val);
+/* A wind speed: within [0, GALLOP_WIND_MAX] m/s, the model file's bounds. */
+double cli_wind(const char *opt, const char *val);
+
+/* Parse A:B:STEP (with_step) or A:B of opt of command cmd: finite wind
+ * speeds within [0, GALLOP_WIND_MAX], and STEP > 0 giving at most
+ * CONT_MAX_GRID points (S may be NULL without a step).  0, or 2 after a
+ * message.  The order of A and B is the caller's to check. */
+int cli_wind_grid(const char *cmd, const char *opt, const char *val, int with_step, double *A, double *B,
+                  double *S);
 
 /* Parse the value of --eigensolver (auto, dense, arnoldi; modes.h) or exit
  * with status 2 and a message. */

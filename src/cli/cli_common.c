@@ -5,12 +5,12 @@
 #include "cli.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
-#include <sundials/sundials_version.h>
+#include "../analysis/continuation.h"
 
 gallop_model *cli_read_model(const char *path)
 {
@@ -18,31 +18,6 @@ gallop_model *cli_read_model(const char *path)
   gallop_model *m = model_read(path, err, sizeof err);
   if (!m) fprintf(stderr, "gallop: %s\n", err);
   return m;
-}
-
-FILE *cli_csv_open(const char *path, const char *header, int argc, char **argv)
-{
-  FILE *f = fopen(path, "w");
-  if (!f) {
-    fprintf(stderr, "gallop: cannot write %s: %s\n", path, strerror(errno));
-    return NULL;
-  }
-  fprintf(f, "%s\n", header);
-  char meta[4096];
-  snprintf(meta, sizeof meta, "%s.meta", path);
-  FILE *g = fopen(meta, "w");
-  if (g) {
-    char ver[64] = "?";
-    SUNDIALSGetVersion(ver, sizeof ver);
-    time_t now = time(NULL);
-    char when[64];
-    strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", gmtime(&now));
-    fprintf(g, "file = %s\ncommand =", path);
-    for (int i = 0; i < argc; i++) fprintf(g, " %s", argv[i]);
-    fprintf(g, "\nwritten = %s\nsundials = %s\n", when, ver);
-    fclose(g);
-  }
-  return f;
 }
 
 modes_method cli_eigensolver(const char *val)
@@ -56,17 +31,53 @@ modes_method cli_eigensolver(const char *val)
   return (modes_method)m;
 }
 
-double cli_double(const char *opt, const char *val)
+/* strtod of the whole of val into a finite number: 0, or -1 (errno
+ * ERANGE underflow is accepted: 1e-400 is a number, just 0). */
+static int parse_finite(const char *val, double *out)
 {
   char *end;
-  if (!val) { fprintf(stderr, "gallop: option %s needs a value\n", opt); exit(2); }
   errno = 0;
   const double v = strtod(val, &end);
-  if (errno || end == val || *end) {
-    fprintf(stderr, "gallop: option %s: '%s' is not a number\n", opt, val);
+  if (end == val || *end || (errno == ERANGE && fabs(v) > 1.0) || !isfinite(v)) return -1;
+  *out = v;
+  return 0;
+}
+
+double cli_double(const char *opt, const char *val)
+{
+  double v;
+  if (!val) { fprintf(stderr, "gallop: option %s needs a value\n", opt); exit(2); }
+  if (parse_finite(val, &v)) {
+    fprintf(stderr, "gallop: option %s: '%s' is not a finite number\n", opt, val);
     exit(2);
   }
   return v;
+}
+
+double cli_double_in(const char *opt, const char *val, double lo, double hi, const char *unit)
+{
+  const double v = cli_double(opt, val);
+  if (!(v >= lo && v <= hi)) {
+    fprintf(stderr, "gallop: option %s must lie within [%g, %g]%s%s (got %s)\n", opt, lo, hi,
+            unit && unit[0] ? " " : "", unit ? unit : "", val);
+    exit(2);
+  }
+  return v;
+}
+
+double cli_positive(const char *opt, const char *val)
+{
+  const double v = cli_double(opt, val);
+  if (!(v > 0.0)) {
+    fprintf(stderr, "gallop: option %s must be > 0 (got %s)\n", opt, val);
+    exit(2);
+  }
+  return v;
+}
+
+double cli_wind(const char *opt, const char *val)
+{
+  return cli_double_in(opt, val, 0.0, GALLOP_WIND_MAX, "m/s");
 }
 
 int cli_int(const char *opt, const char *val)
@@ -80,6 +91,52 @@ int cli_int(const char *opt, const char *val)
     exit(2);
   }
   return (int)v;
+}
+
+int cli_int_in(const char *opt, const char *val, int lo, int hi)
+{
+  const int v = cli_int(opt, val);
+  if (v < lo || v > hi) {
+    fprintf(stderr, "gallop: option %s must lie within [%d, %d] (got %s)\n", opt, lo, hi, val);
+    exit(2);
+  }
+  return v;
+}
+
+int cli_wind_grid(const char *cmd, const char *opt, const char *val, int with_step, double *A, double *B,
+                  double *S)
+{
+  char buf[256];
+  double x[3] = { 0.0, 0.0, 0.0 };
+  int k = 0;
+  if (!val || strlen(val) >= sizeof buf) goto bad;
+  snprintf(buf, sizeof buf, "%s", val);
+  for (char *p = buf;; p++) {       /* fields split at ':' */
+    char *colon = strchr(p, ':');
+    if (colon) *colon = '\0';
+    if (k == 3 || parse_finite(p, &x[k++])) goto bad;
+    if (!colon) break;
+    p = colon;
+  }
+  if (k != (with_step ? 3 : 2)) goto bad;
+  *A = x[0];
+  *B = x[1];
+  if (S) *S = with_step ? x[2] : 0.0;
+  if (!(x[0] >= 0.0 && x[0] <= GALLOP_WIND_MAX && x[1] >= 0.0 && x[1] <= GALLOP_WIND_MAX)) {
+    fprintf(stderr, "gallop %s: %s: wind speeds must lie within [0, %g] m/s (got '%s')\n", cmd, opt,
+            GALLOP_WIND_MAX, val);
+    return 2;
+  }
+  if (with_step && cont_grid_points(fmin(x[0], x[1]), fmax(x[0], x[1]), x[2]) < 0) {
+    fprintf(stderr, "gallop %s: %s: STEP must be > 0 and give at most %d points (got '%s')\n", cmd, opt,
+            CONT_MAX_GRID, val);
+    return 2;
+  }
+  return 0;
+bad:
+  fprintf(stderr, "gallop %s: %s wants %s of finite numbers (got '%s')\n", cmd, opt,
+          with_step ? "A:B:STEP" : "A:B", val ? val : "nothing");
+  return 2;
 }
 
 int cli_mode_amplitude(const char *cmd, const char *arg, char *name, size_t len, double *amp)

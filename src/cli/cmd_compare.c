@@ -104,7 +104,10 @@ static int write_figure(const char *csv)
           "plot for [I in 'ida cvode arkode'] '%s' using "
           "(strcol(1) eq I && strcol(4) eq 'yes' ? $13 : 1/0):6 with linespoints lw 2 title I\n",
           gp, svg, csv);
-  fclose(g);
+  if (ferror(g) | fclose(g)) {
+    fprintf(stderr, "gallop compare: writing %s failed\n", gp);
+    return 1;
+  }
   char cmd[2200];
   snprintf(cmd, sizeof cmd, "gnuplot '%s' 2>/dev/null", gp);
   const int rc = system(cmd);
@@ -122,7 +125,7 @@ int cmd_compare(int argc, char **argv)
   for (int i = 2; i < argc; i++) {
     const char *val = i + 1 < argc ? argv[i + 1] : NULL;
     if (!strcmp(argv[i], "--out") && val) { out = val; i++; }
-    else if (!strcmp(argv[i], "--wind")) { W = cli_double("--wind", val); i++; }
+    else if (!strcmp(argv[i], "--wind")) { W = cli_wind("--wind", val); i++; }
     else if (!strcmp(argv[i], "--duration")) { duration = cli_double("--duration", val); i++; }
     else if (!strcmp(argv[i], "--tolerances") && val) { tols_arg = val; i++; }
     else if (!strcmp(argv[i], "--integrators") && val) { integrators = val; i++; }
@@ -268,7 +271,7 @@ int cmd_compare(int argc, char **argv)
       fprintf(f, "%s,%.3g,%.3g,%s,%.6e,%.6e,%ld,%ld,%ld,%ld,%ld,%ld,%.6f\n", Ts[a]->name, o.rtol, o.atol,
               rc ? "no" : "yes", eend, emax, res.stats.steps, res.stats.rhs_evals, res.stats.jac_evals,
               res.stats.newton_iters, res.stats.nonlin_conv_fails, res.stats.err_test_fails, res.stats.wall_time);
-      fflush(f);
+      if (cli_flush(f)) { status = 1; goto done; }
       printf("%s_rtol_%.0e = err_end %.3e m, err_max %.3e m, steps %ld, evaluations %ld, jacobians %ld, "
              "newton %ld, nonlinear_fails %ld, error_test_fails %ld, wall %.3f s%s\n",
              Ts[a]->name, o.rtol, eend, emax, res.stats.steps, res.stats.rhs_evals, res.stats.jac_evals,
@@ -277,12 +280,12 @@ int cmd_compare(int argc, char **argv)
       fflush(stdout);
     }
   }
-  if (fclose(f)) status = 1;
+  if (cli_close(f)) status = 1;
   f = NULL;
   if (!status) write_figure(out);
 
 done:
-  if (f) fclose(f);
+  cli_close(f);
   free(ref.h);
   free(h.h);
   free(dq);

@@ -47,8 +47,8 @@ int cmd_modes(int argc, char **argv)
   modes_method method = MODES_AUTO;
   for (int i = 2; i < argc; i++) {
     if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
-    else if (!strcmp(argv[i], "--wind")) { W = cli_double("--wind", i + 1 < argc ? argv[i + 1] : NULL); i++; }
-    else if (!strcmp(argv[i], "--count")) { count = cli_int("--count", i + 1 < argc ? argv[i + 1] : NULL); i++; }
+    else if (!strcmp(argv[i], "--wind")) { W = cli_wind("--wind", i + 1 < argc ? argv[i + 1] : NULL); i++; }
+    else if (!strcmp(argv[i], "--count")) { count = cli_int_in("--count", i + 1 < argc ? argv[i + 1] : NULL, 1, 100000); i++; }
     else if (!strcmp(argv[i], "--undamped")) undamped = 1;
     else if (!strcmp(argv[i], "--eigensolver")) { method = cli_eigensolver(i + 1 < argc ? argv[i + 1] : NULL); i++; }
     else if (argv[i][0] == '-') { fprintf(stderr, "gallop modes: unknown option '%s'\n", argv[i]); return 2; }
@@ -110,7 +110,7 @@ int cmd_modes(int argc, char **argv)
       if (!isnan(ir)) printf(", Irvine %.6f Hz, %+.3f %%", ir, 100.0 * (md->freq_hz / ir - 1.0));
       printf(")\n");
     }
-    if (f && fclose(f)) status = 1;
+    if (cli_close(f)) status = 1;
     modes_result_free(&mr);
   }
   stability_free(c);

@@ -20,8 +20,8 @@
 
 static int parse_pair(const char *opt, const char *val, double *a, double *b)
 {
-  char tail;
-  if (!val || sscanf(val, "%lf:%lf%c", a, b, &tail) != 2 || !(*b > *a)) {
+  if (cli_wind_grid("onset", opt, val, 0, a, b, NULL)) return 1;
+  if (!(*b > *a)) {
     fprintf(stderr, "gallop onset: %s '%s' must be A:B with A < B\n", opt, val ? val : "");
     return 1;
   }
@@ -132,13 +132,13 @@ int cmd_onset(int argc, char **argv)
               cr->lo, cr->hi, cr->nlopt_rc, cr->evals);
   }
   if (res.ncross == 0) printf("onset = none in %g:%g m/s\n", o.A, o.B);
-  if (f && fclose(f)) status = 1;
+  if (cli_close(f)) status = 1;
   if (sweep_out) {
     FILE *g = cli_csv_open(sweep_out, "wind_speed,max_growth_rate,frequency_hz,type", argc, argv);
     if (!g) status = 1;
     for (int k = 0; g && k < res.nsweep; k++)
       fprintf(g, "%.17g,%.17g,%.17g,%s\n", res.sweep[k].W, res.sweep[k].sigma, res.sweep[k].freq_hz, res.sweep[k].type);
-    if (g && fclose(g)) status = 1;
+    if (cli_close(g)) status = 1;
   }
   printf("crossings = %d\n", res.ncross);
   printf("static_solves = %ld\n", c->static_solves);

@@ -40,6 +40,8 @@ typedef struct {
   double maxabs[5];
   double duration, t_wall0, t_last_progress;
   int progress, drawn;
+  int write_failed;     /* the CSV could not be written: the run stops */
+  double t_last;        /* time of the last row written                */
 } run_output;
 
 static int run_row(void *ctx, double t, const double *y)
@@ -48,7 +50,11 @@ static int run_row(void *ctx, double t, const double *y)
   double h[5];
   dyn_stations_eval(&ro->st, y, h);
   fprintf(ro->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t, h[0], h[1], h[2], h[3], h[4]);
-  fflush(ro->f);
+  if (cli_flush(ro->f)) {
+    ro->write_failed = 1;
+    return 1;
+  }
+  ro->t_last = t;
   for (int k = 0; k < 5; k++) ro->maxabs[k] = fmax(ro->maxabs[k], fabs(h[k]));
   if (ro->progress) {
     const double now = dyn_clock();
@@ -59,7 +65,8 @@ static int run_row(void *ctx, double t, const double *y)
       ro->drawn = 1;
     }
   }
-  return 0;
+  /* a signal: this row is written and flushed, the run stops here */
+  return cli_interrupted() ? 1 : 0;
 }
 
 int cmd_run(int argc, char **argv)
@@ -72,7 +79,7 @@ int cmd_run(int argc, char **argv)
   for (int i = 2; i < argc; i++) {
     const char *val = i + 1 < argc ? argv[i + 1] : NULL;
     if (!strcmp(argv[i], "--out") && val) { out = val; i++; }
-    else if (!strcmp(argv[i], "--wind")) { W = cli_double("--wind", val); i++; }
+    else if (!strcmp(argv[i], "--wind")) { W = cli_wind("--wind", val); i++; }
     else if (!strcmp(argv[i], "--duration")) { o.duration = cli_double("--duration", val); i++; }
     else if (!strcmp(argv[i], "--integrator") && val) { integrator = val; i++; }
     else if (!strcmp(argv[i], "--rtol")) { o.rtol = cli_double("--rtol", val); i++; }
@@ -90,6 +97,11 @@ int cmd_run(int argc, char **argv)
   if (!model_path || !out || isnan(o.duration)) { fputs(run_usage, stderr); return 2; }
   if (!(o.duration > 0.0) || !(o.output_step > 0.0) || !(o.rtol > 0.0) || !(o.atol > 0.0)) {
     fprintf(stderr, "gallop run: --duration, --output-step, --rtol and --atol must be > 0\n");
+    return 2;
+  }
+  if (o.duration / o.output_step > DYN_MAX_ROWS) {
+    fprintf(stderr, "gallop run: --duration / --output-step = %g rows, more than the %g allowed\n",
+            o.duration / o.output_step, (double)DYN_MAX_ROWS);
     return 2;
   }
   const dyn_integrator_type *T = dyn_integrator_find(integrator);
@@ -197,13 +209,21 @@ int cmd_run(int argc, char **argv)
   fflush(stdout);
 
   dyn_result res;
+  cli_signals_install();
   const int rc = dyn_run(T, &p, &o, run_row, &ro, &res);
   if (ro.drawn) fputc('\n', stderr);
   if (rc) {
     fprintf(stderr, "gallop run: %s\n", res.message);
     status = 1;
   }
-  printf("completed = %s\n", rc ? "no" : "yes");
+  if (!rc && ro.write_failed) {
+    printf("completed = no (writing %s failed at t = %.9g s)\n", out, res.t);
+    status = 1;
+  } else if (!rc && cli_interrupted()) {
+    printf("completed = no (interrupted at t = %.9g s by %s)\n", ro.t_last, cli_signal_name());
+    status = cli_interrupt_status();
+  } else
+    printf("completed = %s\n", rc ? "no" : "yes");
   if (rc) {
     printf("failed_at = %.9g s\n", res.t);
     printf("return_code = %d\n", res.rc);
@@ -225,7 +245,7 @@ int cmd_run(int argc, char **argv)
   printf("max_abs_twist_mid = %.6f deg\n", ro.maxabs[4]);
 
 done:
-  if (f && fclose(f)) status = status ? status : 1;
+  if (cli_close(f)) status = status ? status : 1;
   dyn_problem_free(&p);
   free(dq);
   free(qd);

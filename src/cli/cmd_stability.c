@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../analysis/continuation.h"
 #include "../analysis/stability.h"
 #include "cli.h"
 
@@ -24,12 +25,12 @@ int cmd_stability(int argc, char **argv)
     else { fprintf(stderr, "gallop stability: unexpected argument '%s'\n", argv[i]); return 2; }
   }
   double A, B, S;
-  char tail;
   if (!model_path || !out || !range) {
     fprintf(stderr, "usage: gallop stability MODEL --wind-range A:B:STEP [--eigensolver auto|dense|arnoldi] --out FILE\n");
     return 2;
   }
-  if (sscanf(range, "%lf:%lf:%lf%c", &A, &B, &S, &tail) != 3 || !(S > 0) || B < A || A < 0) {
+  if (cli_wind_grid("stability", "--wind-range", range, 1, &A, &B, &S)) return 2;
+  if (B < A) {
     fprintf(stderr, "gallop stability: --wind-range '%s' must be A:B:STEP with 0 <= A <= B, STEP > 0\n", range);
     return 2;
   }
@@ -43,10 +44,11 @@ int cmd_stability(int argc, char **argv)
   FILE *f = cli_csv_open(out, "wind_speed,max_growth_rate,frequency_hz,type", argc, argv);
   if (!f) { stability_free(c); model_free(m); return 1; }
   int status = 0;
-  const int n = (int)floor((B - A) / S + 1e-9) + 1;
+  const int n = cont_grid_points(A, B, S);
   double smax = -INFINITY, Wmax = A;
-  int unstable = 0, warned = 0;
-  for (int k = 0; k < n; k++) {
+  int unstable = 0, warned = 0, done = 0;
+  cli_signals_install();
+  for (int k = 0; k < n && !cli_interrupted(); k++) {
     stability_point pt;
     const double W = A + k * S;
     if (stability_at(c, W, &pt, NULL)) {
@@ -55,7 +57,8 @@ int cmd_stability(int argc, char **argv)
       break;
     }
     fprintf(f, "%.17g,%.17g,%.17g,%s\n", pt.W, pt.sigma, pt.freq_hz, pt.type);
-    fflush(f);
+    if (cli_flush(f)) { status = 1; break; }
+    done = k + 1;
     if (pt.sigma > smax) { smax = pt.sigma; Wmax = W; }
     unstable += pt.sigma > 0;
     if (pt.sigma_real > 0 && !warned++)
@@ -63,7 +66,12 @@ int cmd_stability(int argc, char **argv)
               "%.4g 1/s > 0 at W = %g m/s (static divergence, or Rayleigh damping b K0 on massless rotations "
               "away from the still-air state); it is not in max_growth_rate\n", pt.sigma_real, W);
   }
-  if (fclose(f)) status = 1;
+  if (cli_close(f)) status = 1;
+  if (status) printf("completed = no (%d of %d wind speeds written)\n", done, n);
+  else if (done < n) {
+    printf("completed = no (interrupted at W = %.6g m/s by %s)\n", A + (done - 1) * S, cli_signal_name());
+    status = cli_interrupt_status();
+  } else printf("completed = yes\n");
   printf("wind_points = %d\n", n);
   printf("unstable_points = %d\n", unstable);
   printf("max_growth_rate = %.9g 1/s\n", smax);

@@ -27,7 +27,7 @@ static int write_nodes(const char *path, const gallop_system *s, const double *q
     fprintf(f, "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", i, X[0], X[1], X[2],
             u[0], u[1], u[2], rv[0], rv[1], rv[2]);
   }
-  return fclose(f) != 0;
+  return cli_close(f) != 0;
 }
 
 /* A reproducible state near q: random translations (up to 0.1 % of the
@@ -86,12 +86,12 @@ int cmd_static(int argc, char **argv)
   cont_method method = CONT_NATURAL;
   for (int i = 2; i < argc; i++) {
     if (!strcmp(argv[i], "--nodes") && i + 1 < argc) nodes_path = argv[++i];
-    else if (!strcmp(argv[i], "--wind")) { W = cli_double("--wind", i + 1 < argc ? argv[i + 1] : NULL); i++; }
-    else if (!strcmp(argv[i], "--steps")) { steps = cli_int("--steps", i + 1 < argc ? argv[i + 1] : NULL); i++; }
+    else if (!strcmp(argv[i], "--wind")) { W = cli_wind("--wind", i + 1 < argc ? argv[i + 1] : NULL); i++; }
+    else if (!strcmp(argv[i], "--steps")) { steps = cli_int_in("--steps", i + 1 < argc ? argv[i + 1] : NULL, 1, GALLOP_STEPS_MAX); i++; }
     else if (!strcmp(argv[i], "--check-jacobian")) check = 1;
     else if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
     else if (!strcmp(argv[i], "--wind-range") && i + 1 < argc) range = argv[++i];
-    else if (!strcmp(argv[i], "--profile")) { profile = cli_double("--profile", i + 1 < argc ? argv[i + 1] : NULL); i++; }
+    else if (!strcmp(argv[i], "--profile")) { profile = cli_wind("--profile", i + 1 < argc ? argv[i + 1] : NULL); i++; }
     else if (!strcmp(argv[i], "--method") && i + 1 < argc) {
       const char *v = argv[++i];
       if (!strcmp(v, "natural")) method = CONT_NATURAL;
@@ -110,8 +110,8 @@ int cmd_static(int argc, char **argv)
   }
   double ra = 0, rb = 0, rs = 0;
   if (range) {
-    char tail;
-    if (sscanf(range, "%lf:%lf:%lf%c", &ra, &rb, &rs, &tail) != 3 || !(rs > 0) || rb == ra) {
+    if (cli_wind_grid("static", "--wind-range", range, 1, &ra, &rb, &rs)) return 2;
+    if (rb == ra) {
       fprintf(stderr, "gallop static: --wind-range wants A:B:STEP with STEP > 0 and A != B (got '%s')\n", range);
       return 2;
     }

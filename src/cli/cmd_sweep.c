@@ -20,6 +20,7 @@
 #include <string.h>
 
 #include "../analysis/onset.h"
+#include "../analysis/continuation.h"
 #include "../analysis/sweep.h"
 #include "cli.h"
 
@@ -37,22 +38,23 @@ typedef struct {
 static int run_dir(sweep_ctx *c, double A, double B, double S, int dir, FILE *f, FILE *ft,
                    dir_summary *ds, int progress, char *err, size_t errlen)
 {
-  const int n = (int)floor((B - A) / S + 1e-9) + 1;
+  const int n = cont_grid_points(A, B, S);
   ds->first = ds->last = NAN;
   ds->amax = 0.0;
   ds->amax_W = NAN;
   for (int k = 0; k < n; k++) {
     const double W = dir > 0 ? A + k * S : A + (n - 1 - k) * S;
     sweep_point pt;
-    if (sweep_speed(c, W, dir, &pt, err, errlen)) return 1;
+    const int rc = sweep_speed(c, W, dir, &pt, err, errlen);
+    if (rc) return rc;
     const char *dn = dir > 0 ? "up" : "down";
     fprintf(f, "%.10g,%s,%.10g,%.10g,%.10g,%.10g,%s\n", W, dn, pt.amplitude, pt.amplitude_y,
             pt.amplitude_z, pt.period, sweep_state_name(pt.state));
-    fflush(f);
+    if (cli_flush(f)) return 3;
     if (ft) {
       for (int i = 0; i < pt.ntraj; i++)
         fprintf(ft, "%.10g,%s,%.10g,%.10g,%.10g\n", W, dn, pt.traj_t[i], pt.traj_y[i], pt.traj_z[i]);
-      fflush(ft);
+      if (cli_flush(ft)) return 3;
     }
     ds->n[pt.state]++;
     if (pt.state != SWEEP_REST) {
@@ -96,7 +98,7 @@ int cmd_sweep(int argc, char **argv)
     else if (!strcmp(argv[i], "--wind-range") && val) { range = val; i++; }
     else if (!strcmp(argv[i], "--direction") && val) { direction = val; i++; }
     else if (!strcmp(argv[i], "--t-max")) { o.t_max = cli_double("--t-max", val); i++; }
-    else if (!strcmp(argv[i], "--cycles")) { o.cycles = cli_int("--cycles", val); i++; }
+    else if (!strcmp(argv[i], "--cycles")) { o.cycles = cli_int_in("--cycles", val, 1, SWEEP_MAX_CYCLES); i++; }
     else if (!strcmp(argv[i], "--tol")) { o.tol = cli_double("--tol", val); i++; }
     else if (!strcmp(argv[i], "--rest-amplitude")) { o.rest_amplitude = cli_double("--rest-amplitude", val); i++; }
     else if (!strcmp(argv[i], "--seed-amplitude")) { o.seed_amplitude = cli_double("--seed-amplitude", val); i++; }
@@ -110,8 +112,8 @@ int cmd_sweep(int argc, char **argv)
   }
   if (!model_path || !out || !range) { fputs(sweep_usage, stderr); return 2; }
   double A, B, S;
-  char tail;
-  if (sscanf(range, "%lf:%lf:%lf%c", &A, &B, &S, &tail) != 3 || !(S > 0) || B < A || A < 0) {
+  if (cli_wind_grid("sweep", "--wind-range", range, 1, &A, &B, &S)) return 2;
+  if (B < A) {
     fprintf(stderr, "gallop sweep: --wind-range '%s' must be A:B:STEP with 0 <= A <= B, STEP > 0\n", range);
     return 2;
   }
@@ -127,6 +129,7 @@ int cmd_sweep(int argc, char **argv)
   if (!m) return 1;
   if (!isnan(ice_angle)) onset_set_ice_angle(m, ice_angle);
   char err[1024];
+  o.interrupted = cli_interrupted;
   sweep_ctx *c = sweep_create(m, &o, err, sizeof err);
   if (!c) { fprintf(stderr, "gallop sweep: %s\n", err); model_free(m); return 1; }
   int status = 0;
@@ -153,23 +156,31 @@ int cmd_sweep(int argc, char **argv)
   dir_summary su, sd;
   memset(&su, 0, sizeof su);
   memset(&sd, 0, sizeof sd);
-  if (up && run_dir(c, A, B, S, +1, f, ft, &su, progress, err, sizeof err)) {
-    fprintf(stderr, "gallop sweep: %s\n", err);
-    status = 1;
-    goto done;
-  }
-  if (down && run_dir(c, A, B, S, -1, f, ft, &sd, progress, err, sizeof err)) {
+  cli_signals_install();
+  int rc = up ? run_dir(c, A, B, S, +1, f, ft, &su, progress, err, sizeof err) : 0;
+  if (!rc && down) rc = run_dir(c, A, B, S, -1, f, ft, &sd, progress, err, sizeof err);
+  /* 1: a solver failed (message in err); 2: a signal, within a speed that
+   * is not written; 3: a CSV write failed (cli_flush said which) */
+  if (rc == 1) {
     fprintf(stderr, "gallop sweep: %s\n", err);
     status = 1;
     goto done;
   }
   if (up) print_summary("up", &su);
   if (down) print_summary("down", &sd);
+  if (rc == 2) {
+    printf("completed = no (interrupted at %s by %s; that speed is not written)\n", err, cli_signal_name());
+    status = cli_interrupt_status();
+  } else if (rc == 3) {
+    printf("completed = no (writing the output failed)\n");
+    status = 1;
+  } else
+    printf("completed = yes\n");
   printf("wall_time = %.2f s\n", dyn_clock() - t0);
 
 done:
-  if (f && fclose(f)) status = status ? status : 1;
-  if (ft && fclose(ft)) status = status ? status : 1;
+  if (cli_close(f)) status = status ? status : 1;
+  if (cli_close(ft)) status = status ? status : 1;
   sweep_free(c);
   model_free(m);
   return status;

@@ -1,7 +1,10 @@
 /*
  * main.c -- the `gallop` command: dispatch to the subcommands.
  */
+#include <ctype.h>
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
@@ -76,10 +79,41 @@ static const char usage[] =
   "      --ice-angle DEG       override the model's ice angle\n"
   "  help                    this text\n"
   "\n"
+  "Every command also takes --max-memory SIZE (default 4G): the largest memory\n"
+  "estimate of a model that is read (docs/reliability.md).\n"
+  "\n"
   "Output: summaries as `name = value unit` lines on stdout; CSV files with one\n"
   "header line and a FILE.meta beside them. See docs/cli.md.\n";
 
-int main(int argc, char **argv)
+/* --max-memory SIZE anywhere on the line (SIZE in bytes, or with a suffix
+ * K, M, G, T: powers of 1024) sets the model reader's limit and is taken
+ * out of argv: 0 on success, 2 after a message. */
+static int take_max_memory(int *argc, char **argv)
+{
+  for (int i = 1; i < *argc; i++) {
+    if (strcmp(argv[i], "--max-memory")) continue;
+    const char *val = i + 1 < *argc ? argv[i + 1] : "";
+    char *end;
+    double v = strtod(val, &end);
+    const char *units = "KMGT";
+    const char *u = *end ? strchr(units, toupper((unsigned char)*end)) : NULL;
+    if (u && *u) {
+      for (const char *k = units; k <= u; k++) v *= 1024.0;
+      end++;
+    }
+    if (end == val || *end || !isfinite(v) || !(v > 0.0)) {
+      fprintf(stderr, "gallop: --max-memory wants a size > 0 in bytes or with K, M, G or T (got '%s')\n", val);
+      return 2;
+    }
+    model_set_memory_limit(v);
+    for (int j = i; j + 2 <= *argc; j++) argv[j] = argv[j + 2];
+    *argc -= 2;
+    i--;
+  }
+  return 0;
+}
+
+static int dispatch(int argc, char **argv)
 {
   if (argc < 2 || !strcmp(argv[1], "help") || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
     fputs(usage, stdout);
@@ -95,4 +129,13 @@ int main(int argc, char **argv)
   if (!strcmp(argv[1], "sweep")) return cmd_sweep(argc, argv);
   fprintf(stderr, "gallop: unknown command '%s' (gallop help lists them)\n", argv[1]);
   return 2;
+}
+
+int main(int argc, char **argv)
+{
+  if (take_max_memory(&argc, argv)) return 2;
+  const int status = dispatch(argc, argv);
+  /* a summary that did not reach stdout is a failure, as a CSV is */
+  if (cli_stdout_finish()) return status ? status : 1;
+  return status;
 }

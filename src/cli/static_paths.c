@@ -19,6 +19,8 @@ typedef struct {
   int progress;
   double stop;
   int total;
+  int write_failed;     /* the CSV could not be written: stop        */
+  double last;          /* W of the last row written                 */
 } range_writer;
 
 static int write_range_point(gallop_system *s, const double *q, const cont_point *pt, void *user)
@@ -30,10 +32,12 @@ static int write_range_point(gallop_system *s, const double *q, const cont_point
   cable_relative_position(s, q, w->node, rel);
   fprintf(w->f, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d\n", pt->mu, cable_swing_deg(s, q, w->node),
           cable_twist_deg(s, q, w->node), rel[1], rel[2], cs.max_tension, pt->newton_iters);
-  fflush(w->f);   /* what is computed stays on disk if a later point fails */
+  /* what is computed stays on disk if a later point fails */
+  if (cli_flush(w->f)) return w->write_failed = 1;
+  w->last = pt->mu;
   if (pt->fold) fprintf(stderr, "gallop static: fold passed between the previous point and W = %g m/s\n", pt->mu);
   if (w->progress) fprintf(stderr, "\rcontinuation: W = %7.3f m/s (%d points)", pt->mu, pt->index + 1);
-  return 0;
+  return cli_interrupted() ? 1 : 0;   /* a signal: stop after this row */
 }
 
 int static_wind_range(gallop_system *s, double a, double b, double step, cont_method method,
@@ -48,13 +52,20 @@ int static_wind_range(gallop_system *s, double a, double b, double step, cont_me
   o.start = a;
   o.stop = b;
   o.step = step;
-  range_writer w = { f, cable_midspan_node(s->model), cli_progress_enabled(), b, 0 };
+  range_writer w = { f, cable_midspan_node(s->model), cli_progress_enabled(), b, 0, 0, NAN };
   double *q = calloc((size_t)s->nq, sizeof *q);
   cont_result res;
+  memset(&res, 0, sizeof res);
+  if (!q) { fprintf(stderr, "gallop static: out of memory\n"); cli_close(f); return 1; }
+  cli_signals_install();
   int rc = cont_initial_state(s, q, &o, &res);
   if (rc == 0) rc = continuation_run(s, q, &o, write_range_point, &w, &res);
   if (w.progress) fputc('\n', stderr);
-  fclose(f);
+  if (cli_close(f)) w.write_failed = 1;
+  if (w.write_failed) printf("completed = no (writing %s failed)\n", out);
+  else if (!rc && cli_interrupted())
+    printf("completed = no (interrupted at W = %.6g m/s by %s)\n", w.last, cli_signal_name());
+  else printf("completed = %s\n", rc ? "no" : "yes");
   printf("method = %s\n", method == CONT_NATURAL ? "natural" : "arclength");
   printf("points = %d\n", res.points);
   printf("folds = %d\n", res.folds);
@@ -66,7 +77,8 @@ int static_wind_range(gallop_system *s, double a, double b, double step, cont_me
     printf("failed_at_wind_speed = %.6g m/s\n", res.mu_failed);
   }
   free(q);
-  return rc;
+  if (rc || w.write_failed) return 1;
+  return cli_interrupt_status();
 }
 
 /* The state at wind speed W: directly, and by natural continuation from 0
@@ -109,7 +121,7 @@ int static_profile(gallop_system *s, double W, const char *out, int argc, char *
     fprintf(f, "%.10g,%.10g,%.10g,%.10g,%.10g\n", s->model->X[3 * i], swing, cable_twist_deg(s, q, i),
             rel[1], rel[2]);
   }
-  fclose(f);
+  if (cli_close(f)) { free(q); return 1; }
   printf("wind_speed = %.6g m/s\n", W);
   printf("midspan_swing = %.6f deg\n", cable_swing_deg(s, q, cable_midspan_node(s->model)));
   printf("midspan_twist = %.6f deg\n", cable_twist_deg(s, q, cable_midspan_node(s->model)));

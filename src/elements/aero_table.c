@@ -34,6 +34,25 @@
 
 #define AERO_TABLE_MIN_ROWS 5
 #define AERO_TABLE_TOL 1e-9
+/* Bounds of a table (docs/model-format.md): what any measured or fitted
+ * coefficient set fits in, and what keeps a bad file from filling memory. */
+#define AERO_TABLE_MAX_ROWS 100000
+#define AERO_TABLE_MAX_LINE 4096      /* characters of a line               */
+#define AERO_TABLE_MAX_BYTES (16L << 20)
+#define AERO_TABLE_COEF_MAX 100.0     /* |C_D|, |C_L|, |C_M|                 */
+#define AERO_TABLE_ALPHA_MAX 3600.0   /* |alpha_deg|                         */
+
+/* GSL's default handler aborts the process on a failed spline
+ * initialisation; every GSL return code here is checked instead.  Set once,
+ * before the first GSL call of a table. */
+static void gsl_quiet(void)
+{
+  static int done;
+  if (!done) {
+    gsl_set_error_handler_off();
+    done = 1;
+  }
+}
 
 struct aero_table {
   size_t n;            /* knots, the last one = first + 2 pi          */
@@ -71,6 +90,11 @@ static aero_table *build(size_t n, const double *al, const double *cd,
   const double *col[3] = { cd, cl, cm };
   static const char *name[3] = { "cd", "cl", "cm" };
 
+  gsl_quiet();
+  if (n > AERO_TABLE_MAX_ROWS) {
+    set_err(err, errlen, "%s: %zu data rows, more than the %d allowed", src, n, AERO_TABLE_MAX_ROWS);
+    return NULL;
+  }
   if (n < AERO_TABLE_MIN_ROWS) {
     if (n == 0)
       set_err(err, errlen, "%s:%zu: no data rows (at least %d needed)", src,
@@ -85,6 +109,17 @@ static aero_table *build(size_t n, const double *al, const double *cd,
       set_err(err, errlen, "%s:%zu: every field must be a finite number", src, LINE(i));
       return NULL;
     }
+    if (!(fabs(al[i]) <= AERO_TABLE_ALPHA_MAX)) {
+      set_err(err, errlen, "%s:%zu: alpha_deg must lie within [-%g, %g] (got %g)", src, LINE(i),
+              AERO_TABLE_ALPHA_MAX, AERO_TABLE_ALPHA_MAX, al[i]);
+      return NULL;
+    }
+    for (int k = 0; k < 3; k++)
+      if (!(fabs(col[k][i]) <= AERO_TABLE_COEF_MAX)) {
+        set_err(err, errlen, "%s:%zu: %s must lie within [-%g, %g] (got %g): a coefficient, not a force",
+                src, LINE(i), name[k], AERO_TABLE_COEF_MAX, AERO_TABLE_COEF_MAX, col[k][i]);
+        return NULL;
+      }
     if (i > 0 && !(al[i] > al[i - 1])) {
       set_err(err, errlen,
               "%s:%zu: alpha_deg must be strictly increasing (%.10g after %.10g)",
@@ -120,10 +155,15 @@ static aero_table *build(size_t n, const double *al, const double *cd,
   }
   for (size_t i = 0; i < n; i++) xr[i] = al[i] * d2r;
   xr[n - 1] = xr[0] + 2.0 * M_PI;
-  if (!(xr[n - 1] > xr[n - 2])) {
-    set_err(err, errlen, "%s:%zu: last two alpha values too close", src, LINE(n - 1));
-    goto fail;
-  }
+  /* values strictly increasing in degrees can round to one value in
+   * radians (58.205460858109824, 58.20546085810983), and the spline needs
+   * distinct knots */
+  for (size_t i = 1; i < n; i++)
+    if (!(xr[i] > xr[i - 1])) {
+      set_err(err, errlen, "%s:%zu: alpha_deg %.17g is too close to the previous row's %.17g "
+              "(the same angle in radians)", src, LINE(i), al[i], al[i - 1]);
+      goto fail;
+    }
   t->n = n;
   t->alpha0 = xr[0];
   t->period = xr[n - 1] - xr[0];
@@ -131,8 +171,10 @@ static aero_table *build(size_t n, const double *al, const double *cd,
     for (size_t i = 0; i < n; i++) yr[i] = col[k][i];
     yr[n - 1] = yr[0];          /* exact periodicity, within tolerance above */
     t->sp[k] = gsl_spline_alloc(gsl_interp_cspline_periodic, n);
-    if (t->sp[k] == NULL || gsl_spline_init(t->sp[k], xr, yr, n) != GSL_SUCCESS) {
-      set_err(err, errlen, "%s: cannot build the periodic spline of %s", src, name[k]);
+    const int gs = t->sp[k] == NULL ? GSL_ENOMEM : gsl_spline_init(t->sp[k], xr, yr, n);
+    if (gs != GSL_SUCCESS) {
+      set_err(err, errlen, "%s: cannot build the periodic spline of %s (GSL: %s)", src, name[k],
+              gsl_strerror(gs));
       goto fail;
     }
   }
@@ -182,6 +224,25 @@ static int parse_num(const char *s, double *out)
   return 0;
 }
 
+/* One line of at most AERO_TABLE_MAX_LINE characters into buf (without
+ * the newline): 1, 0 at the end of the file, -1 (too long), -2 (a NUL
+ * byte, which would silently end the line for the parser), -3 (the file
+ * passes AERO_TABLE_MAX_BYTES: /dev/zero, a binary file). */
+static int read_line(FILE *fp, char *buf, long *bytes)
+{
+  size_t k = 0;
+  int ch;
+  while ((ch = getc(fp)) != EOF) {
+    if (++*bytes > AERO_TABLE_MAX_BYTES) return -3;
+    if (ch == '\n') break;
+    if (ch == '\0') return -2;
+    if (k == AERO_TABLE_MAX_LINE) return -1;
+    buf[k++] = (char)ch;
+  }
+  buf[k] = '\0';
+  return ch == EOF && k == 0 ? 0 : 1;
+}
+
 aero_table *aero_table_read(const char *path, char *err, size_t errlen)
 {
   FILE *fp = fopen(path, "r");
@@ -190,15 +251,27 @@ aero_table *aero_table_read(const char *path, char *err, size_t errlen)
     return NULL;
   }
   static const char *fname[4] = { "alpha_deg", "cd", "cl", "cm" };
-  char *buf = NULL;
-  size_t cap = 0, n = 0, rowcap = 0, lineno = 0;
+  char buf[AERO_TABLE_MAX_LINE + 1];
+  size_t n = 0, rowcap = 0, lineno = 0;
+  long bytes = 0;
   double *v[4] = { NULL, NULL, NULL, NULL };
   size_t *ln = NULL;
-  int have_header = 0;
+  int have_header = 0, got;
   aero_table *t = NULL;
 
-  while (getline(&buf, &cap, fp) != -1) {
+  while ((got = read_line(fp, buf, &bytes)) != 0) {
     lineno++;
+    if (got < 0) {
+      if (got == -1)
+        set_err(err, errlen, "%s:%zu: line longer than %d characters", path, lineno, AERO_TABLE_MAX_LINE);
+      else if (got == -2)
+        set_err(err, errlen, "%s:%zu: NUL byte in the line (not a text file?)", path, lineno);
+      else
+        set_err(err, errlen, "%s:%zu: the table passes %ld bytes (not a table?)", path, lineno,
+                AERO_TABLE_MAX_BYTES);
+      goto done;
+    }
+
     char *s = trim(buf);
     if (*s == '\0' || *s == '#') continue;
     if (!have_header) {
@@ -209,6 +282,10 @@ aero_table *aero_table_read(const char *path, char *err, size_t errlen)
       }
       have_header = 1;
       continue;
+    }
+    if (n >= AERO_TABLE_MAX_ROWS) {
+      set_err(err, errlen, "%s:%zu: more than %d data rows", path, lineno, AERO_TABLE_MAX_ROWS);
+      goto done;
     }
     if (n == rowcap) {
       rowcap = rowcap ? 2 * rowcap : 512;
@@ -262,7 +339,6 @@ aero_table *aero_table_read(const char *path, char *err, size_t errlen)
 
 done:
   fclose(fp);
-  free(buf);
   for (int k = 0; k < 4; k++) free(v[k]);
   free(ln);
   return t;

@@ -16,6 +16,31 @@
 
 enum { GALLOP_DOF_PER_NODE = 6 };
 
+/* Bounds of the physical inputs (docs/model-format.md, docs/reliability.md).
+ * Every value is finite; outside these a value is taken for a unit mistake,
+ * or it would overflow the residual scale or the mesh. */
+#define GALLOP_EA_MIN 1.0            /* N                                    */
+#define GALLOP_EA_MAX 1e12           /* N                                    */
+#define GALLOP_STIFF_MIN 1e-6        /* N m^2: EI, EIy, EIz, GJ              */
+#define GALLOP_STIFF_MAX 1e12        /* N m^2                                */
+#define GALLOP_MASS_MAX 1000.0       /* kg/m                                 */
+#define GALLOP_ROTARY_MAX 100.0      /* kg m^2/m                             */
+#define GALLOP_SPAN_MIN 1e-3         /* m                                    */
+#define GALLOP_SPAN_MAX 1e5          /* m                                    */
+#define GALLOP_H_MAX 1e9             /* N, horizontal_tension                */
+#define GALLOP_STRAIN_MAX 0.1        /* H / EA of a prestressed cable        */
+#define GALLOP_COORD_MAX 1e6         /* m, |node coordinate|                 */
+#define GALLOP_LOAD_MAX 1e9          /* N and N m, |load component|          */
+#define GALLOP_GRAVITY_MAX 100.0     /* m/s^2                                */
+#define GALLOP_WIND_MAX 150.0        /* m/s                                  */
+#define GALLOP_DENSITY_MAX 100.0     /* kg/m^3                               */
+#define GALLOP_DIAMETER_MAX 1.0      /* m                                    */
+#define GALLOP_ECCENTRICITY_MAX 1.0  /* m                                    */
+#define GALLOP_ANGLE_MAX 360.0       /* degrees                              */
+#define GALLOP_ELEMENTS_MAX 1000000  /* cable.elements, nodes, elements      */
+#define GALLOP_STEPS_MAX 10000       /* static.steps                         */
+#define GALLOP_MODEL_FILE_MAX (64L << 20)  /* bytes of a model file          */
+
 typedef struct {
   int node;
   double force[3];   /* N, global axes, dead    */
@@ -80,6 +105,18 @@ typedef struct {
 
 /* Read, validate and mesh.  NULL on error, with the message in err. */
 gallop_model *model_read(const char *path, char *err, size_t errlen);
+
+/* The memory an analysis of a model of nnodes nodes and nelem elements
+ * needs at most, in bytes (the system, its sparse factorization and the
+ * integrator's work; measured in docs/reliability.md). */
+double model_memory_estimate(int nnodes, int nelem);
+
+/* The largest estimate model_read accepts (bytes; default
+ * GALLOP_MEMORY_DEFAULT); 0 or less restores the default.  The CLI sets it
+ * from --max-memory. */
+#define GALLOP_MEMORY_DEFAULT (4.0 * 1024 * 1024 * 1024)
+void model_set_memory_limit(double bytes);
+double model_memory_limit(void);
 
 void model_free(gallop_model *m);
 

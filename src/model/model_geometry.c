@@ -31,9 +31,14 @@ int model_read_cable(mk_ctx *c, const config_setting_t *root, gallop_model *m)
 
   m->is_cable = 1;
   if (mk_number(c, g, "cable", "span", MK_REQUIRED, MK_POSITIVE, &m->span) < 0) return -1;
+  if (mk_range(c, g, "cable", "span", m->span, GALLOP_SPAN_MIN, GALLOP_SPAN_MAX, "m") < 0) return -1;
 
   int nelem = 0;
   if (mk_int(c, g, "cable", "elements", MK_REQUIRED, 2, &nelem) < 0) return -1;
+  if (nelem > GALLOP_ELEMENTS_MAX)
+    return mk_error(c, config_setting_get_member(g, "elements"), "cable.elements",
+                    "must be at most %d (got %d)", GALLOP_ELEMENTS_MAX, nelem);
+  if (model_check_memory(c, g, "cable.elements", nelem + 1, nelem) < 0) return -1;
 
   const char *ref = "prestressed", *ends = "clamped";
   if (mk_string(c, g, "cable", "reference", MK_OPTIONAL, &ref) < 0) return -1;
@@ -56,6 +61,10 @@ int model_read_cable(mk_ctx *c, const config_setting_t *root, gallop_model *m)
                     "the cable generator needs gravity along -z (got [%g, %g, %g])",
                     gv[0], gv[1], gv[2]);
   double w = m->mass * fabs(gv[2]);
+  if (!(w > 0.0))
+    return mk_error(c, g, "section.mass",
+                    "the cable generator needs a weight: section.mass and gravity must be > 0 "
+                    "(a weightless cable has no catenary)");
 
   const config_setting_t *ssag = config_setting_get_member(g, "sag");
   const config_setting_t *sH = config_setting_get_member(g, "horizontal_tension");
@@ -71,16 +80,13 @@ int model_read_cable(mk_ctx *c, const config_setting_t *root, gallop_model *m)
       return mk_error(c, ssag, "cable.sag",
                       "sag too large for the generator: must be less than span/2 = %g m "
                       "(got %g; check units: m)", half, m->sag);
-    if (!(w > 0.0))
-      return mk_error(c, ssag, "cable.sag",
-                      "a sag needs a weight, but section.mass * |gravity| = 0: "
-                      "give horizontal_tension instead");
     m->H = catenary_H_from_sag(m->span, w, m->sag);
     if (!(m->H > 0.0))
       return mk_error(c, ssag, "cable.sag", "no catenary has this sag (got %g)", m->sag);
   } else {
     if (mk_number(c, g, "cable", "horizontal_tension", MK_REQUIRED, MK_POSITIVE, &m->H) < 0)
       return -1;
+    if (mk_range(c, g, "cable", "horizontal_tension", m->H, 0.0, GALLOP_H_MAX, "N") < 0) return -1;
     m->sag = catenary_sag(m->span, w, m->H);
     if (!(m->sag < half))
       return mk_error(c, sH, "cable.horizontal_tension",
@@ -88,6 +94,13 @@ int model_read_cable(mk_ctx *c, const config_setting_t *root, gallop_model *m)
                       "more than span/2 = %g m (got %g; check units: N)",
                       m->sag, half, m->H);
   }
+
+  /* the prestressed lengths L / (1 + N / EA) and the linear elastic beam
+   * need a small strain */
+  if (!(m->H <= GALLOP_STRAIN_MAX * m->EA))
+    return mk_error(c, ssag ? ssag : sH, ssag ? "cable.sag" : "cable.horizontal_tension",
+                    "the tension H = %g N strains the cable by H/EA = %g, more than %g: check units "
+                    "(EA = %g N)", m->H, m->H / m->EA, GALLOP_STRAIN_MAX, m->EA);
 
   /* unstretched_length: the catenary is only the starting shape, and the
    * elements share this stress-free length in proportion to their chords
@@ -153,6 +166,11 @@ int model_read_explicit(mk_ctx *c, const config_setting_t *root, gallop_model *m
   int nn = config_setting_length(ns), ne = config_setting_length(es);
   if (nn < 2) return mk_error(c, ns, "nodes", "needs at least 2 nodes (got %d)", nn);
   if (ne < 1) return mk_error(c, es, "elements", "needs at least 1 element (got 0)");
+  if (nn > GALLOP_ELEMENTS_MAX || ne > GALLOP_ELEMENTS_MAX)
+    return mk_error(c, nn > GALLOP_ELEMENTS_MAX ? ns : es, nn > GALLOP_ELEMENTS_MAX ? "nodes" : "elements",
+                    "at most %d nodes and %d elements (got %d and %d)", GALLOP_ELEMENTS_MAX,
+                    GALLOP_ELEMENTS_MAX, nn, ne);
+  if (model_check_memory(c, es, "elements", nn, ne) < 0) return -1;
 
   m->nnodes = nn;
   m->nelem = ne;
@@ -167,6 +185,11 @@ int model_read_explicit(mk_ctx *c, const config_setting_t *root, gallop_model *m
     snprintf(key, sizeof key, "nodes[%d]", i);
     if (mk_as_vector(c, config_setting_get_elem(ns, (unsigned)i), key, 3, m->X + 3 * i) < 0)
       return -1;
+    for (int k = 0; k < 3; k++)
+      if (!(fabs(m->X[3 * i + k]) <= GALLOP_COORD_MAX))
+        return mk_error(c, config_setting_get_elem(ns, (unsigned)i), key,
+                        "coordinates must lie within [-%g, %g] m (got %g; check units)", GALLOP_COORD_MAX,
+                        GALLOP_COORD_MAX, m->X[3 * i + k]);
   }
 
   int *touched = calloc((size_t)nn, sizeof *touched);
@@ -328,6 +351,16 @@ int model_read_supports_loads(mk_ctx *c, const config_setting_t *root,
     if (read_node_index(c, g, gpath, m, &L->node) < 0) return -1;
     if (mk_vector(c, g, gpath, "force", MK_OPTIONAL, 3, L->force) < 0) return -1;
     if (mk_vector(c, g, gpath, "moment", MK_OPTIONAL, 3, L->moment) < 0) return -1;
+    for (int k = 0; k < 6; k++) {
+      const double v = k < 3 ? L->force[k] : L->moment[k - 3];
+      if (!(fabs(v) <= GALLOP_LOAD_MAX)) {
+        char key[96];
+        return mk_error(c, config_setting_get_member(g, k < 3 ? "force" : "moment"),
+                        mk_keypath(key, sizeof key, gpath, k < 3 ? "force" : "moment"),
+                        "components must lie within [-%g, %g] N or N m (got %g; check units)",
+                        GALLOP_LOAD_MAX, GALLOP_LOAD_MAX, v);
+      }
+    }
     m->nloads = i + 1;
   }
   return 0;

@@ -139,6 +139,16 @@ int mk_number(mk_ctx *c, const config_setting_t *g, const char *gpath,
   return 1;
 }
 
+int mk_range(mk_ctx *c, const config_setting_t *g, const char *gpath, const char *name,
+             double v, double lo, double hi, const char *unit)
+{
+  const config_setting_t *s = config_setting_get_member(g, name);
+  if (!s || (v >= lo && v <= hi)) return 0;
+  char key[256];
+  return mk_error(c, s, mk_keypath(key, sizeof key, gpath, name),
+                  "must lie within [%g, %g] %s (got %g; check units)", lo, hi, unit, v);
+}
+
 int mk_int(mk_ctx *c, const config_setting_t *g, const char *gpath,
            const char *name, int required, int min, int *out)
 {

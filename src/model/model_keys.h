@@ -55,6 +55,10 @@ int mk_as_number(mk_ctx *c, const config_setting_t *s, const char *key, double *
 /* Group lookups.  g is the group (the root for top-level keys). */
 int mk_number(mk_ctx *c, const config_setting_t *g, const char *gpath,
               const char *name, int required, mk_sign sign, double *out);
+/* When name is present in g and v (its value, already read) lies outside
+ * [lo, hi]: an error "must lie within [lo, hi] UNIT (got v; check units)". */
+int mk_range(mk_ctx *c, const config_setting_t *g, const char *gpath, const char *name,
+             double v, double lo, double hi, const char *unit);
 int mk_int(mk_ctx *c, const config_setting_t *g, const char *gpath,
            const char *name, int required, int min, int *out);
 int mk_bool(mk_ctx *c, const config_setting_t *g, const char *gpath,

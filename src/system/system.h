@@ -74,7 +74,8 @@ void system_free(gallop_system *s);
  * The one assembly.  r (nq) receives F; K, C (nnz values each) and FW (nq)
  * receive the Jacobians when not NULL.  qd may be NULL (at rest).
  * Returns 0, or 1 if an element reports a local rotation near pi, or 2 if a
- * nodal rotation vector gets close to pi (|theta| > 0.9 pi; rebase first).
+ * nodal rotation vector gets close to pi (|theta| > 0.9 pi; rebase first),
+ * or 3 if a force or tangent entry is not finite (overflow or NaN input).
  */
 int system_forces(gallop_system *s, const double *q, const double *qd,
                   gallop_params p, double *r, double *K, double *C, double *FW);

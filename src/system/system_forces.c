@@ -195,6 +195,13 @@ static void assemble_damping(const gallop_system *s, const double *qd, double *r
     }
 }
 
+static int all_finite(const double *v, sunindextype n)
+{
+  for (sunindextype i = 0; i < n; i++)
+    if (!isfinite(v[i])) return 0;
+  return 1;
+}
+
 int system_forces(gallop_system *s, const double *q, const double *qd,
                   gallop_params p, double *r, double *K, double *C, double *FW)
 {
@@ -212,5 +219,10 @@ int system_forces(gallop_system *s, const double *q, const double *qd,
   assemble_dead_loads(s, p.lambda, r);
   assemble_eccentricity(s, p.lambda, r, K);
   assemble_damping(s, qd, r, C);
+  /* An overflow (or a NaN from the input) must never reach a solver as a
+   * number: KINSOL's max norm and IDA's error test both pass over NaN. */
+  if (!all_finite(r, s->nq) || (K && !all_finite(K, s->nnz)) || (C && !all_finite(C, s->nnz)) ||
+      (FW && !all_finite(FW, s->nq)))
+    return 3;
   return bad ? 1 : 0;
 }
