@@ -51,8 +51,12 @@ $(BUILD)/libgallop.a: $(LIB_OBJ)
 $(GALLOP): $(CLI_OBJ) $(BUILD)/libgallop.a
 	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
 
+# The allocation wrappers of tests/test_reliability.c (malloc failure
+# injection) see the allocations of the tests and of libgallop.a.
+TEST_WRAP := -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc
+
 $(TESTBIN): $(TEST_OBJ) $(BUILD)/libgallop.a
-	$(CC) $(CFLAGS) -o $@ $^ -lcriterion $(LDLIBS)
+	$(CC) $(CFLAGS) $(TEST_WRAP) -o $@ $^ -lcriterion $(LDLIBS)
 
 test: deps
 	$(MAKE) --no-print-directory $(GALLOP) $(TESTBIN)

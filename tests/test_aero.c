@@ -838,3 +838,49 @@ Test(eccentricity, tangent_vs_fd)
   }
   cr_log_info("eccentricity K vs FD: max rel err %.2e", worst);
 }
+
+/* ---------------------------------------------------------------------- */
+/* Issue 14: tables that crashed the reader or passed absurd values. */
+
+Test(aero_table, rejects_what_crashed_or_overflowed)
+{
+  char text[9000];
+  /* strictly increasing in degrees, one value in radians: gsl_spline_init
+   * aborted the process through GSL's default error handler */
+  snprintf(text, sizeof text, "alpha_deg,cd,cl,cm\n0,1,0,0\n58.205460858109824,1,0,0\n"
+                              "58.20546085810983,1,0,0\n180,1,0,0\n270,1,0,0\n360,1,0,0\n");
+  expect_bad(text, 4, "too close");
+  snprintf(text, sizeof text, "alpha_deg,cd,cl,cm\n0,1,0,0\n4.9e-324,1,0,0\n90,1,0,0\n"
+                              "180,1,0,0\n270,1,0,0\n360,1,0,0\n");
+  expect_bad(text, 3, "too close");
+  /* C_D = 1e308: infinite drag, once "converged" with a swing of 0 */
+  snprintf(text, sizeof text, "alpha_deg,cd,cl,cm\n-180,1,0,0\n-90,1e308,0,0\n0,1,0,0\n"
+                              "90,1,0,0\n180,1,0,0\n");
+  expect_bad(text, 3, "cd must lie within [-100, 100]");
+  /* a NUL byte silently ended the line (the row read as "0,1"...) */
+  {
+    char path[64], err[512] = "";
+    static const char nul[] = "alpha_deg,cd,cl,cm\n-180,1,0,0\n-90,1,0,0\n0,1\0,0,0\n90,1,0,0\n180,1,0,0\n";
+    snprintf(path, sizeof path, "/tmp/test_aero_XXXXXX");
+    const int fd = mkstemp(path);
+    cr_assert_geq(fd, 0);
+    FILE *fp = fdopen(fd, "w");
+    fwrite(nul, 1, sizeof nul - 1, fp);
+    fclose(fp);
+    cr_assert_null(aero_table_read(path, err, sizeof err));
+    unlink(path);
+    cr_expect_not_null(strstr(err, ":4: NUL byte"), "%s", err);
+  }
+  /* /dev/zero: 14 GB of one line before; now the first byte */
+  char err[512] = "";
+  cr_assert_null(aero_table_read("/dev/zero", err, sizeof err));
+  cr_expect_not_null(strstr(err, "/dev/zero:1:"), "%s", err);
+  /* a line longer than 4096 characters */
+  char *big = malloc(10000);
+  cr_assert_not_null(big);
+  memset(big, ' ', 9000);
+  memcpy(big, "alpha_deg,cd,cl,cm", 18);
+  snprintf(big + 9000, 1000, "\n");
+  expect_bad(big, 1, "longer than 4096");
+  free(big);
+}

@@ -740,3 +740,79 @@ Test(model, explicit_geometry_supports_loads_and_tangents)
   cr_expect_lt(fabs(len[2] - 1.5), 1e-12);
   model_free(m);
 }
+
+/* ---------------------------------------------------------------------- */
+/* Issue 14: the inputs that once ran to a false "converged" or overflowed
+ * an int are refused with their line and key. */
+
+Test(model_errors, physical_bounds)
+{
+  /* L0 = L / (1 + H/EA) = 0 for EA = 1e-308; an infinite residual scale for 1e308 */
+  expect_error("section = {\n  EA = 1e-308;\n  EI = 740.0; GJ = 180.0; mass = 1.8; };\n" CABLE, 2,
+               "section.EA", "must lie within [1, 1e+12] N");
+  expect_error("section = {\n  EA = 1e308;\n  EI = 740.0; GJ = 180.0; mass = 1.8; };\n" CABLE, 2,
+               "section.EA", "must lie within");
+  expect_error("section = { EA = 29.7e6;\n  EI = 1e13; GJ = 180.0; mass = 1.8; };\n" CABLE, 2, "section.EI",
+               "must lie within [1e-06, 1e+12] N m^2");
+  expect_error("section = { EA = 29.7e6; EI = 740.0;\n  GJ = 1e-9; mass = 1.8; };\n" CABLE, 2, "section.GJ",
+               "must lie within");
+  expect_error("section = { EA = 29.7e6; EI = 740.0; GJ = 180.0; mass = 1.8;\n  rotary_inertia = 1e9; };\n" CABLE,
+               2, "section.rotary_inertia", "must lie within");
+  expect_error(SECTION "cable = {\n  span = 267.0;\n  horizontal_tension = 1e308;\n  elements = 16;\n};\n", 4,
+               "cable.horizontal_tension", "must lie within [0, 1e+09] N");
+  /* H/EA = 0.34: not a cable strain */
+  expect_error(SECTION "cable = {\n  span = 267.0;\n  horizontal_tension = 1e7;\n  elements = 16;\n};\n", 4,
+               "cable.horizontal_tension", "strains the cable");
+  expect_error(SECTION "cable = {\n  span = 2.67e8;\n  horizontal_tension = 25536.0;\n  elements = 16;\n};\n", 3,
+               "cable.span", "must lie within");
+  /* a weightless generated cable: sag 0, sag ratio 1/inf */
+  expect_error("section = { EA = 29.7e6; EI = 740.0; GJ = 180.0; mass = 0.0; };\n" CABLE, 2, "section.mass",
+               "needs a weight");
+  expect_error(SECTION CABLE "static = {\n  steps = 100000; };\n", 4, "static.steps", "must lie within");
+  expect_error(EXPLICIT_HEAD "nodes = ( [0.0, 0.0, 0.0],\n  [1.0e7, 0.0, 0.0] );\n"
+                             "elements = ( [0, 1] );\nsupports = ( { node = 0; fix = \"all\"; } );\n",
+               4, "nodes[1]", "coordinates must lie within");
+  expect_error(EXPLICIT_HEAD "nodes = ( [0.0, 0.0, 0.0], [1.0, 0.0, 0.0] );\n"
+                             "elements = ( [0, 1] );\nsupports = ( { node = 0; fix = \"all\"; } );\n"
+                             "loads = ( { node = 1;\n  force = [0.0, 0.0, -1e12]; } );\n",
+               7, "loads[0].force", "must lie within");
+}
+
+Test(model_errors, counts_that_overflowed_an_int)
+{
+  /* nelem + 1 overflowed in the mesh generator */
+  expect_error(SECTION "cable = {\n  span = 267.0;\n  horizontal_tension = 25536.0;\n"
+                       "  elements = 2147483647;\n};\n",
+               5, "cable.elements", "at most 1000000");
+  /* 2 * na overflowed to -2, so that nelem % -2 == 0 passed the fit check */
+  expect_error(SECTION CABLE "aero = {\n  diameter = 0.0281;\n  table = \"t.csv\";\n"
+                             "  elements = 2147483647;\n};\n",
+               6, "aero.elements", "mesh does not fit");
+}
+
+Test(model_errors, memory_estimate_and_its_limit)
+{
+  /* 1e6 elements need about 41 GB by the estimate: refused by default */
+  expect_error(SECTION "cable = {\n  span = 267.0;\n  horizontal_tension = 25536.0;\n"
+                       "  elements = 1000000;\n};\n",
+               5, "cable.elements", "--max-memory");
+  cr_expect_gt(model_memory_estimate(1000001, 1000000), 4e10);
+  /* a lower limit refuses the 16 elements of the benchmark (17 MB), and
+   * the default comes back */
+  model_set_memory_limit(1e6);
+  expect_error(SECTION CABLE, 2, "cable.elements", "more than the limit");
+  model_set_memory_limit(0.0);
+  cr_expect_eq(model_memory_limit(), GALLOP_MEMORY_DEFAULT);
+  gallop_model *m = model_read("models/benchmark/S1.cfg", NULL, 0);
+  cr_expect_not_null(m);
+  model_free(m);
+}
+
+Test(model_errors, a_directory_or_device_is_not_a_model)
+{
+  char err[512] = "";
+  cr_expect_null(model_read("/tmp", err, sizeof err));
+  cr_expect_not_null(strstr(err, "/tmp: the model must be a regular file (this is a directory)"), "%s", err);
+  cr_expect_null(model_read("/dev/zero", err, sizeof err));
+  cr_expect_not_null(strstr(err, "a device"), "%s", err);
+}

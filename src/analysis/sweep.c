@@ -388,7 +388,7 @@ int sweep_speed(sweep_ctx *c, double W, int direction, sweep_point *pt, char *er
     snprintf(err, errlen, "W = %g m/s: %s", W, res.message);
     status = 1;
   } else if (mo.interrupted) {
-    snprintf(err, errlen, "W = %g m/s: interrupted at t = %.6g s", W, res.t);
+    snprintf(err, errlen, "W = %g m/s, t = %.6g s", W, res.t);
     status = 2;
   } else {
     pt->t_end = res.t;

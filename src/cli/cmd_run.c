@@ -172,6 +172,7 @@ int cmd_run(int argc, char **argv)
     status = 1;
     goto done;
   }
+  cli_signals_install();
   f = cli_csv_open(out, "t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg", argc, argv);
   if (!f) { status = 1; goto done; }
 
@@ -209,7 +210,6 @@ int cmd_run(int argc, char **argv)
   fflush(stdout);
 
   dyn_result res;
-  cli_signals_install();
   const int rc = dyn_run(T, &p, &o, run_row, &ro, &res);
   if (ro.drawn) fputc('\n', stderr);
   if (rc) {

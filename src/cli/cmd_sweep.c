@@ -134,6 +134,7 @@ int cmd_sweep(int argc, char **argv)
   if (!c) { fprintf(stderr, "gallop sweep: %s\n", err); model_free(m); return 1; }
   int status = 0;
   FILE *ft = NULL;
+  cli_signals_install();
   FILE *f = cli_csv_open(out, "wind_speed,direction,amplitude_quarter,amplitude_quarter_y,amplitude_quarter_z,period,state",
                          argc, argv);
   if (!f) { status = 1; goto done; }
@@ -156,7 +157,6 @@ int cmd_sweep(int argc, char **argv)
   dir_summary su, sd;
   memset(&su, 0, sizeof su);
   memset(&sd, 0, sizeof sd);
-  cli_signals_install();
   int rc = up ? run_dir(c, A, B, S, +1, f, ft, &su, progress, err, sizeof err) : 0;
   if (!rc && down) rc = run_dir(c, A, B, S, -1, f, ft, &sd, progress, err, sizeof err);
   /* 1: a solver failed (message in err); 2: a signal, within a speed that

@@ -38,7 +38,8 @@ int model_read_cable(mk_ctx *c, const config_setting_t *root, gallop_model *m)
   if (nelem > GALLOP_ELEMENTS_MAX)
     return mk_error(c, config_setting_get_member(g, "elements"), "cable.elements",
                     "must be at most %d (got %d)", GALLOP_ELEMENTS_MAX, nelem);
-  if (model_check_memory(c, g, "cable.elements", nelem + 1, nelem) < 0) return -1;
+  if (model_check_memory(c, config_setting_get_member(g, "elements"), "cable.elements", nelem + 1, nelem) < 0)
+    return -1;
 
   const char *ref = "prestressed", *ends = "clamped";
   if (mk_string(c, g, "cable", "reference", MK_OPTIONAL, &ref) < 0) return -1;

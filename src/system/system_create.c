@@ -46,7 +46,13 @@ static int graph_build(const gallop_model *m, node_graph *g)
   g->start[0] = 0;
   for (int i = 0; i < n; i++) g->start[i + 1] = g->start[i] + cnt[i];
   g->list = malloc((size_t)g->start[n] * sizeof *g->list);
-  if (!g->list) { free(cnt); free(g->start); return 1; }
+  if (!g->list) {
+    /* the caller's oom: path frees g->start and g->list too */
+    free(cnt);
+    free(g->start);
+    g->start = NULL;
+    return 1;
+  }
   for (int i = 0; i < n; i++) { cnt[i] = g->start[i]; g->list[cnt[i]++] = i; }
   for (int e = 0; e < m->nelem; e++) {
     const int a = m->elem[2 * e], b = m->elem[2 * e + 1];
@@ -119,13 +125,14 @@ static void unit_chord(const gallop_model *m, int e, double c[3])
  * chords.  The free end of an element whose other node is smooth (the end
  * of a cable) takes the mirror image of that tangent about the chord, so the
  * end element is a symmetric arc like its neighbours.  Elsewhere (corners,
- * junctions, straight pieces) the tangent is the element's own chord. */
+ * junctions, straight pieces) the tangent is the element's own chord.
+ * Returns 0, 1 (a degenerate frame) or -1 (out of memory). */
 static int beam_references(const gallop_model *m, beam_curvature *cv)
 {
   const int n = m->nnodes;
   int *count = calloc((size_t)n, sizeof *count), *other = malloc(2 * (size_t)n * sizeof *other);
   double *tan = calloc(3 * (size_t)n, sizeof *tan);   /* 0 where not smooth */
-  if (!count || !other || !tan) { free(count); free(other); free(tan); return 1; }
+  if (!count || !other || !tan) { free(count); free(other); free(tan); return -1; }
   for (int e = 0; e < m->nelem; e++)
     for (int a = 0; a < 2; a++) {
       const int nd = m->elem[2 * e + a];
@@ -252,7 +259,9 @@ gallop_system *system_create(const gallop_model *m, char *err, size_t errlen)
   for (int e = 0; e < m->nelem; e++) element_slots(s, m->elem + 2 * e, 2, s->beam_slot + 144 * e);
   s->beam_cv = malloc((size_t)(m->nelem > 0 ? m->nelem : 1) * sizeof *s->beam_cv);
   if (!s->beam_cv) goto oom;
-  if (beam_references(m, s->beam_cv)) {
+  const int br = beam_references(m, s->beam_cv);
+  if (br < 0) goto oom;
+  if (br) {
     snprintf(err, errlen, "%s: an element's reference frame is degenerate (its section axis lies along "
              "its chord or a node's tangent)", m->path);
     system_free(s);
