@@ -20,7 +20,13 @@ int cmd_run(int argc, char **argv);
 int cmd_compare(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
 
-/* Read a model or print the reader's message and return NULL. */
+/* Remove every `--set KEY=VALUE` (and `--set=KEY=VALUE`) from argv, keeping
+ * them for cli_read_model, so that every command takes them.  0, or 2 after
+ * a usage message. */
+int cli_take_sets(int *argc, char **argv);
+
+/* Read a model, with the --set overrides, or print the reader's message and
+ * return NULL. */
 gallop_model *cli_read_model(const char *path);
 
 /* cli_output.c: checked writes.  cli_csv_open opens FILE for CSV output,
@@ -30,6 +36,8 @@ gallop_model *cli_read_model(const char *path);
  * return 0, or -1 after a message naming the file and the system's reason;
  * cli_stdout_finish the same for the summary on stdout. */
 FILE *cli_csv_open(const char *path, const char *header, int argc, char **argv);
+/* The "overrides = --set ..." line of a FILE.meta (cli_common.c). */
+void cli_write_overrides(FILE *g);
 int cli_flush(FILE *f);
 int cli_close(FILE *f);
 int cli_stdout_finish(void);

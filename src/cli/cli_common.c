@@ -12,12 +12,49 @@
 
 #include "../analysis/continuation.h"
 
+/* The --set overrides of this invocation (argv strings, in order). */
+static const char **set_list;
+static int set_count;
+
+int cli_take_sets(int *argc, char **argv)
+{
+  int out = 0;
+  set_list = malloc(sizeof *set_list * (size_t)(*argc > 0 ? *argc : 1));
+  if (!set_list) { fprintf(stderr, "gallop: out of memory\n"); return 1; }
+  set_count = 0;
+  for (int i = 0; i < *argc; i++) {
+    if (!strcmp(argv[i], "--set")) {
+      if (i + 1 >= *argc) {
+        fprintf(stderr, "gallop: option --set needs a value KEY=VALUE (e.g. --set ice.angle=30)\n");
+        return 2;
+      }
+      set_list[set_count++] = argv[++i];
+    } else if (!strncmp(argv[i], "--set=", 6)) {
+      set_list[set_count++] = argv[i] + 6;
+    } else {
+      argv[out++] = argv[i];
+    }
+  }
+  argv[out] = NULL;
+  *argc = out;
+  return 0;
+}
+
 gallop_model *cli_read_model(const char *path)
 {
   char err[1024];
-  gallop_model *m = model_read(path, err, sizeof err);
+  gallop_model *m = model_read_set(path, set_list, set_count, err, sizeof err);
   if (!m) fprintf(stderr, "gallop: %s\n", err);
   return m;
+}
+
+/* The overrides line of a FILE.meta (cli_output.c), when there are any. */
+void cli_write_overrides(FILE *g)
+{
+  if (!set_count) return;
+  fprintf(g, "overrides =");
+  for (int i = 0; i < set_count; i++) fprintf(g, " --set %s", set_list[i]);
+  fprintf(g, "\n");
 }
 
 modes_method cli_eigensolver(const char *val)

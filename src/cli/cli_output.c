@@ -81,7 +81,9 @@ static int write_meta(FILE *f, const char *path, int argc, char **argv)
   strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", gmtime(&now));
   fprintf(g, "file = %s\ncommand =", path);
   for (int i = 0; i < argc; i++) fprintf(g, " %s", argv[i]);
-  fprintf(g, "\nwritten = %s\nsundials = %s\n", when, ver);
+  fprintf(g, "\n");
+  cli_write_overrides(g);
+  fprintf(g, "written = %s\nsundials = %s\n", when, ver);
   errno = 0;
   const int bad = ferror(g) | fflush(g);
   const int e = errno;

@@ -79,6 +79,8 @@ static const char usage[] =
   "      --ice-angle DEG       override the model's ice angle\n"
   "  help                    this text\n"
   "\n"
+  "Every command takes --set KEY=VALUE (repeatable): override one model-file key,\n"
+  "validated as if written in the file, e.g. --set ice.angle=30 --set cable.elements=64\n"
   "Every command also takes --max-memory SIZE (default 4G): the largest memory\n"
   "estimate of a model that is read (docs/reliability.md).\n"
   "\n"
@@ -115,6 +117,8 @@ static int take_max_memory(int *argc, char **argv)
 
 static int dispatch(int argc, char **argv)
 {
+  const int rc = cli_take_sets(&argc, argv);
+  if (rc) return rc;
   if (argc < 2 || !strcmp(argv[1], "help") || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
     fputs(usage, stdout);
     return argc < 2 ? 2 : 0;
