@@ -769,6 +769,8 @@ Test(model_errors, physical_bounds)
   expect_error("section = { EA = 29.7e6; EI = 740.0; GJ = 180.0; mass = 0.0; };\n" CABLE, 2, "section.mass",
                "needs a weight");
   expect_error(SECTION CABLE "static = {\n  steps = 100000; };\n", 4, "static.steps", "must lie within");
+  /* |d| overflows to inf and d / |d| = 0 */
+  expect_error(SECTION CABLE "wind = {\n  direction = [1e308, 1e308, 0.0]; };\n", 4, "wind.direction", "overflow");
   expect_error(EXPLICIT_HEAD "nodes = ( [0.0, 0.0, 0.0],\n  [1.0e7, 0.0, 0.0] );\n"
                              "elements = ( [0, 1] );\nsupports = ( { node = 0; fix = \"all\"; } );\n",
                4, "nodes[1]", "coordinates must lie within");

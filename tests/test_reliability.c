@@ -329,8 +329,16 @@ Test(reliability_cli, bad_values_are_refused)
     cr_expect(strstr(r.err, "gallop") != NULL, "no message: '%s'", r.err);
     cr_expect(strstr(r.out, "converged = yes") == NULL);
   }
-  /* a directory as the model */
+  /* --max-memory: a bad size is a usage error, a low limit refuses the model */
   cli_run r;
+  gallop_exec((char *[]){ "gallop", "check", S1, "--max-memory", "1x", NULL }, 0, NULL, 0, 0, &r);
+  cr_expect_eq(r.status, 2, "%s", r.err);
+  gallop_exec((char *[]){ "gallop", "check", "--max-memory", "1M", S1, NULL }, 0, NULL, 0, 0, &r);
+  cr_expect_eq(r.status, 1, "%s", r.err);
+  cr_expect_not_null(strstr(r.err, "key 'cable.elements': 17 nodes and 16 elements need about"), "%s", r.err);
+  gallop_exec((char *[]){ "gallop", "check", "--max-memory", "64M", S1, NULL }, 0, NULL, 0, 0, &r);
+  cr_expect_eq(r.status, 0, "%s", r.err);
+  /* a directory as the model */
   gallop_exec((char *[]){ "gallop", "check", "/tmp", NULL }, 0, NULL, 0, 0, &r);
   cr_expect_eq(r.status, 1);
   cr_expect_not_null(strstr(r.err, "/tmp: the model must be a regular file (this is a directory)"), "%s", r.err);

@@ -382,7 +382,8 @@ int model_derive_frames(mk_ctx *c, const config_setting_t *root, gallop_model *m
   if (sa) {
     if (mk_as_vector(c, sa, "section_axis", 3, a) < 0) return -1;
     double n = vec3_norm(a);
-    if (!(n > 0.0)) return mk_error(c, sa, "section_axis", "must not be the zero vector");
+    if (!(n > 0.0) || !isfinite(n))
+      return mk_error(c, sa, "section_axis", "must not be the zero vector (nor overflow: got |a| = %g)", n);
     for (int k = 0; k < 3; k++) a[k] /= n;
   }
   memcpy(m->section_axis, a, sizeof a);

@@ -174,9 +174,9 @@ static int read_wind(mk_ctx *c, const config_setting_t *root, gallop_model *m)
   int r = mk_vector(c, g, "wind", "direction", MK_OPTIONAL, 3, m->wind_dir);
   if (r < 0) return -1;
   double n = vec3_norm(m->wind_dir);
-  if (!(n > 0.0))
+  if (!(n > 0.0) || !isfinite(n))   /* |d| = inf would divide it to zero */
     return mk_error(c, config_setting_get_member(g, "direction"), "wind.direction",
-                    "must not be the zero vector");
+                    "must not be the zero vector (nor overflow: got |d| = %g)", n);
   for (int k = 0; k < 3; k++) m->wind_dir[k] /= n;
   return 0;
 }
