@@ -64,6 +64,18 @@ static void no_failures(void)
 
 #define S1 "models/benchmark/S1.cfg"
 
+/* S1, its system and a zero state q (freed by the caller). */
+static gallop_system *s1_system(gallop_model **m, double **q)
+{
+  char err[256];
+  *m = tu_read(S1);
+  gallop_system *s = system_create(*m, err, sizeof err);
+  cr_assert_not_null(s, "%s", err);
+  *q = calloc((size_t)s->nq, sizeof **q);
+  cr_assert_not_null(*q);
+  return s;
+}
+
 /* system_create with each of its allocations failing in turn: NULL with a
  * message, and no double free (graph_build's own free and the oom: label
  * freed g->start twice). */
@@ -96,11 +108,9 @@ Test(reliability_oom, system_create_each_allocation)
  * uninitialised bordered system. */
 Test(reliability_oom, arclength_never_succeeds_after_oom)
 {
-  gallop_model *m = tu_read(S1);
-  char err[256];
-  gallop_system *s = system_create(m, err, sizeof err);
-  cr_assert_not_null(s, "%s", err);
-  double *q = calloc((size_t)s->nq, sizeof *q);
+  gallop_model *m;
+  double *q;
+  gallop_system *s = s1_system(&m, &q);
   cont_options o;
   cont_options_default(&o);
   o.method = CONT_ARCLENGTH;
@@ -132,25 +142,33 @@ Test(reliability_oom, arclength_never_succeeds_after_oom)
 
 /* --------------------------------------------------- non-finite = failure */
 
+
+/* A static solve from q = 0 at W must fail, its message containing why. */
+static void expect_not_converged(gallop_system *s, double *q, double W, const char *why, const char *what)
+{
+  static_options so;
+  static_options_default(&so);
+  static_result res;
+  memset(q, 0, (size_t)s->nq * sizeof *q);
+  system_reset_base(s);
+  cr_expect_neq(static_solve(s, q, W, &so, &res), 0, "%s was called converged", what);
+  cr_expect(!res.converged, "%s", what);
+  if (why) cr_expect_not_null(strstr(res.message, why), "%s: message '%s'", what, res.message);
+}
+
 /* A NaN stiffness makes every residual NaN; fmax(x, NaN) = x used to drop
  * it from the norm, and system_forces returned 0: "converged". */
 Test(reliability_nonfinite, nan_residual_is_not_converged)
 {
-  gallop_model *m = tu_read(S1);
-  char err[256];
-  gallop_system *s = system_create(m, err, sizeof err);
-  cr_assert_not_null(s, "%s", err);
-  double *q = calloc((size_t)s->nq, sizeof *q), *r = calloc((size_t)s->nq, sizeof *r);
+  gallop_model *m;
+  double *q;
+  gallop_system *s = s1_system(&m, &q);
+  double *r = calloc((size_t)s->nq, sizeof *r);
   const gallop_params p = { 0.0, 1.0 };
   cr_expect_eq(system_forces(s, q, NULL, p, r, NULL, NULL, NULL), 0);
   m->EA = NAN;   /* past the reader: what an overflow inside an element gives */
   cr_expect_eq(system_forces(s, q, NULL, p, r, NULL, NULL, NULL), 3, "a NaN force must give code 3");
-  static_options so;
-  static_options_default(&so);
-  static_result res;
-  cr_expect_neq(static_solve(s, q, 0.0, &so, &res), 0, "a NaN residual was called converged");
-  cr_expect(!res.converged);
-  cr_expect_not_null(strstr(res.message, "not finite"), "%s", res.message);
+  expect_not_converged(s, q, 0.0, "not finite", "a NaN residual");
   free(q);
   free(r);
   system_free(s);
@@ -158,47 +176,21 @@ Test(reliability_nonfinite, nan_residual_is_not_converged)
 }
 
 /* EA = 1e308 (past the reader) makes the residual scale inf, 1/scale = 0:
- * everything "converged" at q = 0. */
-Test(reliability_nonfinite, infinite_scale_is_not_converged)
+ * everything "converged" at q = 0; so did W = inf and W = 1e308.  A drag
+ * coefficient of 1e308 (past the table reader, here the air density) gives
+ * infinite wind forces and "converged" with a swing of 0. */
+Test(reliability_nonfinite, infinite_scale_or_load_is_not_converged)
 {
-  gallop_model *m = tu_read(S1);
-  char err[256];
-  gallop_system *s = system_create(m, err, sizeof err);
-  cr_assert_not_null(s, "%s", err);
-  double *q = calloc((size_t)s->nq, sizeof *q);
+  gallop_model *m;
+  double *q;
+  gallop_system *s = s1_system(&m, &q);
   m->EA = 1e308;
-  static_options so;
-  static_options_default(&so);
-  static_result res;
-  cr_expect_neq(static_solve(s, q, 0.0, &so, &res), 0, "an infinite residual scale was called converged");
-  cr_expect_not_null(strstr(res.message, "not finite"), "%s", res.message);
+  expect_not_converged(s, q, 0.0, "not finite", "an infinite residual scale");
   m->EA = 29.7e6;
-  memset(q, 0, (size_t)s->nq * sizeof *q);
-  system_reset_base(s);
-  cr_expect_neq(static_solve(s, q, INFINITY, &so, &res), 0, "W = inf was called converged");
-  cr_expect_not_null(strstr(res.message, "finite"), "%s", res.message);
-  memset(q, 0, (size_t)s->nq * sizeof *q);
-  system_reset_base(s);
-  cr_expect_neq(static_solve(s, q, 1e308, &so, &res), 0, "W = 1e308 was called converged");
-  free(q);
-  system_free(s);
-  model_free(m);
-}
-
-/* A drag coefficient of 1e308 (past the table reader) gives infinite wind
- * forces: a failure, never swing 0 with "converged". */
-Test(reliability_nonfinite, overflowing_wind_load_is_not_converged)
-{
-  gallop_model *m = tu_read(S1);
-  char err[256];
-  gallop_system *s = system_create(m, err, sizeof err);
-  cr_assert_not_null(s, "%s", err);
-  double *q = calloc((size_t)s->nq, sizeof *q);
+  expect_not_converged(s, q, INFINITY, "finite", "W = inf");
+  expect_not_converged(s, q, 1e308, NULL, "W = 1e308");
   m->rho = 1e308;
-  static_options so;
-  static_options_default(&so);
-  static_result res;
-  cr_expect_neq(static_solve(s, q, 10.0, &so, &res), 0, "an infinite wind load was called converged");
+  expect_not_converged(s, q, 10.0, NULL, "an infinite wind load");
   free(q);
   system_free(s);
   model_free(m);
@@ -286,6 +278,15 @@ static void gallop_exec(char *const argv[], int sig, const char *csv, int min_li
   fclose(f);
   unlink(outp);
   unlink(errp);
+}
+
+/* A CSV and its .meta. */
+static void remove_csv(const char *csv)
+{
+  char meta[256];
+  snprintf(meta, sizeof meta, "%s.meta", csv);
+  unlink(csv);
+  unlink(meta);
 }
 
 /* The last line of a CSV is a complete row of ncol fields. */
@@ -382,10 +383,7 @@ Test(reliability_cli, write_error_in_the_middle_of_a_run)
   cr_expect_eq(r.status, 1, "status %d, stderr %s", r.status, r.err);
   cr_expect_not_null(strstr(r.err, "writing /tmp/gallop_rel_fsize.csv failed: File too large"), "%s", r.err);
   cr_expect_not_null(strstr(r.out, "completed = no (writing /tmp/gallop_rel_fsize.csv failed"), "%s", r.out);
-  unlink(csv);
-  char meta[64];
-  snprintf(meta, sizeof meta, "%s.meta", csv);
-  unlink(meta);
+  remove_csv(csv);
 }
 
 /* SIGINT to a running `run`: the row in progress is finished, the summary
@@ -401,10 +399,7 @@ Test(reliability_cli, sigint_stops_run_cleanly)
   cr_expect_not_null(strstr(r.out, "completed = no (interrupted at t = "), "%s", r.out);
   cr_expect_not_null(strstr(r.out, "rows = "), "no summary: %s", r.out);
   expect_complete_rows(csv, 6);
-  unlink(csv);
-  char meta[64];
-  snprintf(meta, sizeof meta, "%s.meta", csv);
-  unlink(meta);
+  remove_csv(csv);
 }
 
 /* SIGTERM to a running `sweep`: the speeds finished stay, the summary is
@@ -426,8 +421,5 @@ Test(reliability_cli, sigterm_stops_sweep_cleanly)
   cr_expect_not_null(fgets(line, sizeof line, f));
   cr_expect_eq(strncmp(line, "wind_speed,direction", 20), 0, "header '%s'", line);
   fclose(f);
-  unlink(csv);
-  char meta[64];
-  snprintf(meta, sizeof meta, "%s.meta", csv);
-  unlink(meta);
+  remove_csv(csv);
 }
