@@ -15,12 +15,23 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../analysis/continuation.h"
 #include "../analysis/onset.h"
 #include "cli.h"
 
-static int parse_pair(const char *opt, const char *val, double *a, double *b)
+/* A:B with A < B: wind speeds (within the model file's bounds) or ice
+ * angles (finite, within [-360, 360] degrees). */
+static int parse_pair(const char *opt, const char *val, int wind, double *a, double *b)
 {
-  if (cli_wind_grid("onset", opt, val, 0, a, b, NULL)) return 1;
+  char tail;
+  if (wind) {
+    if (cli_wind_grid("onset", opt, val, 0, a, b, NULL)) return 1;
+  } else if (!val || sscanf(val, "%lf:%lf%c", a, b, &tail) != 2 || !isfinite(*a) || !isfinite(*b) ||
+             fabs(*a) > GALLOP_ANGLE_MAX || fabs(*b) > GALLOP_ANGLE_MAX) {
+    fprintf(stderr, "gallop onset: %s '%s' must be A:B, finite angles within [-360, 360] degrees\n", opt,
+            val ? val : "");
+    return 1;
+  }
   if (!(*b > *a)) {
     fprintf(stderr, "gallop onset: %s '%s' must be A:B with A < B\n", opt, val ? val : "");
     return 1;
@@ -49,10 +60,10 @@ int cmd_onset(int argc, char **argv)
     if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
     else if (!strcmp(argv[i], "--sweep-out") && i + 1 < argc) sweep_out = argv[++i];
     else if (!strcmp(argv[i], "--wind-range")) {
-      if (parse_pair("--wind-range", i + 1 < argc ? argv[i + 1] : NULL, &o.A, &o.B)) return 2;
+      if (parse_pair("--wind-range", i + 1 < argc ? argv[i + 1] : NULL, 1, &o.A, &o.B)) return 2;
       i++;
     } else if (!strcmp(argv[i], "--angle-range")) {
-      if (parse_pair("--angle-range", i + 1 < argc ? argv[i + 1] : NULL, &amin, &amax)) return 2;
+      if (parse_pair("--angle-range", i + 1 < argc ? argv[i + 1] : NULL, 0, &amin, &amax)) return 2;
       i++;
     } else if (!strcmp(argv[i], "--step")) { o.step = cli_double("--step", i + 1 < argc ? argv[i + 1] : NULL); i++; }
     else if (!strcmp(argv[i], "--tol")) { o.tol = cli_double("--tol", i + 1 < argc ? argv[i + 1] : NULL); i++; }
@@ -72,6 +83,11 @@ int cmd_onset(int argc, char **argv)
   }
   if (!(o.step > 0) || o.A < 0 || !(o.tol > 0)) {
     fprintf(stderr, "gallop onset: need --step > 0, --tol > 0 and a wind range with A >= 0\n");
+    return 2;
+  }
+  if (cont_grid_points(o.A, o.B, o.step) < 0) {
+    fprintf(stderr, "gallop onset: --step %g gives more than %d points in %g:%g m/s\n", o.step, CONT_MAX_GRID, o.A,
+            o.B);
     return 2;
   }
   char outbuf[1024];
