@@ -318,6 +318,7 @@ Test(reliability_cli, bad_values_are_refused)
     { "static", S1, "--wind-range", "nan:5:1", "--out", "/tmp/gallop_rel_x.csv", NULL },
     { "stability", S1, "--wind-range", "0:1:1e-300", "--out", "/tmp/gallop_rel_x.csv", NULL },
     { "modes", S1, "--count", "0", "--out", "/tmp/gallop_rel_x.csv", NULL },
+    { "onset", S1, "--step", "1e-300", "--out", "/tmp/gallop_rel_x.csv", NULL },
     { "run", S1, "--wind", "5", "--duration", "inf", "--out", "/tmp/gallop_rel_x.csv" },
     { "sweep", S1, "--wind-range", "1:2:1", "--cycles", "1000000000", "--out", "/tmp/gallop_rel_x.csv" },
   };
