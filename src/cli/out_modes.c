@@ -40,7 +40,7 @@ int out_modes_shapes(const char *path, const gallop_system *s, const modes_resul
   FILE *f = cli_csv_open(path, MODE_SHAPES_HEADER, argc, argv);
   if (!f) return 1;
   for (int j = 0; j < n; j++) mode_shapes_write(f, s, r, which[j]);
-  return fclose(f) != 0;
+  return cli_close(f) != 0;
 }
 
 int out_modes_vtk(const char *dir, const gallop_system *s, const double *q0, const modes_result *r,

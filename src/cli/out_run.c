@@ -73,7 +73,7 @@ void out_run_row(out_run *o, double t, const double *y)
   reactions_peaks_add(&o->pk, &o->rx, s->model->nelem, t, o->N, o->R);
   if (o->forces) {
     out_forces_row(o->forces, &o->rx, t, o->N, o->R);
-    fflush(o->forces);
+    if (cli_flush(o->forces)) o->failed = 1;   /* named by cli_flush; the run exits 1 */
   }
   if (o->fields) {
     fprintf(o->fields, "%.10g", t);
@@ -83,7 +83,7 @@ void out_run_row(out_run *o, double t, const double *y)
       fprintf(o->fields, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", u[0], u[1], u[2], rv[0], rv[1], rv[2]);
     }
     fputc('\n', o->fields);
-    fflush(o->fields);
+    if (cli_flush(o->fields)) o->failed = 1;
   }
   if (o->paths.envelope && t >= o->settle - 1e-9 * fabs(o->settle)) {
     for (int i = 0; i < s->nnodes; i++) {
@@ -115,7 +115,7 @@ static int envelope_write(out_run *o)
     fprintf(f, "%d,%.10g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6f\n", i, o->s->model->X[3 * i], r.pp_y, r.pp_z,
             r.mean_y, r.mean_z, r.major, r.minor, r.tilt_deg);
   }
-  return fclose(f) != 0;
+  return cli_close(f) != 0;
 }
 
 int out_run_close(out_run *o, FILE *f)
@@ -133,8 +133,8 @@ int out_run_close(out_run *o, FILE *f)
       rc |= envelope_write(o);
     }
   }
-  if (o->forces && fclose(o->forces)) rc = 1;
-  if (o->fields && fclose(o->fields)) rc = 1;
+  if (cli_close(o->forces)) rc = 1;
+  if (cli_close(o->fields)) rc = 1;
   if (o->vtk.pvd && vtk_series_close(&o->vtk)) rc = 1;
   envelope_free(&o->env);
   reactions_peaks_free(&o->pk);
