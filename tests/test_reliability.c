@@ -310,7 +310,7 @@ static void expect_complete_rows(const char *csv, int ncol)
 
 Test(reliability_cli, bad_values_are_refused)
 {
-  static const char *const cases[][8] = {
+  static const char *const cases[][11] = {
     { "static", S1, "--wind", "nan", NULL },
     { "static", S1, "--wind", "inf", NULL },
     { "static", S1, "--wind", "-5", NULL },
@@ -319,12 +319,15 @@ Test(reliability_cli, bad_values_are_refused)
     { "stability", S1, "--wind-range", "0:1:1e-300", "--out", "/tmp/gallop_rel_x.csv", NULL },
     { "modes", S1, "--count", "0", "--out", "/tmp/gallop_rel_x.csv", NULL },
     { "onset", S1, "--step", "1e-300", "--out", "/tmp/gallop_rel_x.csv", NULL },
+    { "onset", S1, "--wind-range", "nan:3", "--out", "/tmp/gallop_rel_x.csv", NULL },
+    { "run", S1, "--wind", "5", "--duration", "1", "--output-step", "1e-300", "--out", "/tmp/gallop_rel_x.csv" },
+    { "sweep", S1, "--wind-range", "1:2:1", "--output-step", "1e-300", "--out", "/tmp/gallop_rel_x.csv" },
     { "run", S1, "--wind", "5", "--duration", "inf", "--out", "/tmp/gallop_rel_x.csv" },
     { "sweep", S1, "--wind-range", "1:2:1", "--cycles", "1000000000", "--out", "/tmp/gallop_rel_x.csv" },
   };
   for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
-    char *argv[10] = { "gallop" };
-    for (int i = 0; i < 8 && cases[k][i]; i++) argv[i + 1] = (char *)cases[k][i];
+    char *argv[13] = { "gallop" };
+    for (int i = 0; i < 11 && cases[k][i]; i++) argv[i + 1] = (char *)cases[k][i];
     cli_run r;
     gallop_exec(argv, 0, NULL, 0, 0, &r);
     cr_expect_eq(r.status, 2, "gallop %s %s: status %d, stderr '%s'", cases[k][0], cases[k][2], r.status, r.err);

@@ -144,6 +144,11 @@ int cmd_compare(int argc, char **argv)
     fputs(compare_usage, stderr);
     return 2;
   }
+  if (duration / output_step > DYN_MAX_ROWS) {
+    fprintf(stderr, "gallop compare: --duration / --output-step = %g rows, more than the %g allowed\n",
+            duration / output_step, (double)DYN_MAX_ROWS);
+    return 2;
+  }
   double tols[MAX_TOLS];
   int ntol = 0;
   {

@@ -125,6 +125,11 @@ int cmd_sweep(int argc, char **argv)
     fprintf(stderr, "gallop sweep: --t-max, --cycles, --tol, --seed-amplitude, --output-step, --rtol, --atol must be > 0\n");
     return 2;
   }
+  if (o.t_max / o.output_step > DYN_MAX_ROWS) {
+    fprintf(stderr, "gallop sweep: --t-max / --output-step = %g samples a speed, more than the %g allowed\n",
+            o.t_max / o.output_step, (double)DYN_MAX_ROWS);
+    return 2;
+  }
   gallop_model *m = cli_read_model(model_path);
   if (!m) return 1;
   if (!isnan(ice_angle)) onset_set_ice_angle(m, ice_angle);
