@@ -15,6 +15,7 @@
 #include "../elements/aero_element.h"
 #include "../elements/beam_corot.h"
 #include "../elements/eccentricity.h"
+#include "loads_consistent.h"
 
 /* Beyond this the rotation vector parametrization is near its singularity. */
 #define THETA_LIMIT (0.9 * M_PI)
@@ -85,7 +86,7 @@ static int assemble_beams(gallop_system *s, const int *rowmap, double *r, double
   double f[12], Ke[144];
   for (int e = 0; e < m->nelem; e++) {
     const int *nd = m->elem + 2 * e;
-    bad += beam_corot_eval_curved(&sec, m->L0[e], m->E0 + 9 * e, s->beam_cv + e, s->xnode + 3 * nd[0],
+    bad += beam_corot_eval_curved(&sec, m->L0[e], m->E0 + 9 * e, s->beam_cv ? s->beam_cv + e : NULL, s->xnode + 3 * nd[0],
                                   s->xnode + 3 * nd[1], s->Rnode + 9 * nd[0], s->Rnode + 9 * nd[1], f,
                                   K ? Ke : NULL, NULL) != 0;
     scatter_vector(rowmap, nd, 2, f, 1.0, r);
@@ -221,6 +222,7 @@ int system_forces(gallop_system *s, const double *q, const double *qd,
   const int bad = assemble_beams(s, s->eq, r, K);
   if (m->has_aero) assemble_aero(s, s->eq, p.W, r, K, C, FW);
   assemble_dead_loads(s, s->eq, p.lambda, r);
+  if (s->beam_cv && m->consistent_loads) loads_consistent_gravity(s, s->eq, p.lambda, r);
   assemble_eccentricity(s, s->eq, p.lambda, r, K);
   assemble_damping(s, qd, r, C);
   /* An overflow (or a NaN from the input) must never reach a solver as a
@@ -247,7 +249,10 @@ int system_nodal_forces(gallop_system *s, const double *q, const double *qd, gal
   else {
     if (parts & SYS_PART_BEAM) bad = assemble_beams(s, ident, f6, NULL) ? 1 : 0;
     if ((parts & SYS_PART_AERO) && m->has_aero) assemble_aero(s, ident, p.W, f6, NULL, NULL, NULL);
-    if (parts & SYS_PART_GRAVITY) assemble_dead_loads(s, ident, p.lambda, f6);
+    if (parts & SYS_PART_GRAVITY) {
+      assemble_dead_loads(s, ident, p.lambda, f6);
+      if (s->beam_cv && m->consistent_loads) loads_consistent_gravity(s, ident, p.lambda, f6);
+    }
     if (parts & SYS_PART_ECCENTRICITY) assemble_eccentricity(s, ident, p.lambda, f6, NULL);
   }
   free(ident);
