@@ -31,6 +31,13 @@ void cont_options_default(cont_options *o)
   o->target_iters = 4;
 }
 
+int cont_grid_points(double A, double B, double S)
+{
+  if (!isfinite(A) || !isfinite(B) || !isfinite(S) || !(S > 0.0) || B < A) return -1;
+  const double n = floor((B - A) / S + 1e-9) + 1.0;
+  return n <= CONT_MAX_GRID ? (int)n : -1;
+}
+
 static gallop_params params_at(const cont_options *o, double mu)
 {
   gallop_params p;
@@ -198,12 +205,14 @@ static int run_natural(gallop_system *s, double *q, const cont_options *o, cont_
                        void *user, cont_result *res)
 {
   const double dir = o->stop >= o->start ? 1.0 : -1.0, step = fabs(o->step);
-  const int ngrid = (int)floor(fabs(o->stop - o->start) / step + 1e-9);
+  const int ngrid = cont_grid_points(fmin(o->start, o->stop), fmax(o->start, o->stop), step) - 1;
   static_options so;
   static_options_default(&so);
   static_solver *ss = static_solver_create(s, &so, res->message, sizeof res->message);
   cont_natural w;
   if (!ss || cont_natural_init(&w, s, ss, q, o->start, o->parameter, o->fixed_W, o->fixed_lambda)) {
+    if (ss) snprintf(res->message, sizeof res->message, "natural-parameter continuation: out of memory");
+    res->failed = 1;
     static_solver_free(ss);
     return 1;
   }
@@ -350,19 +359,20 @@ static int run_arclength(gallop_system *s, double *q, const cont_options *o, con
   const int n = s->nq;
   const double dir = o->stop >= o->start ? 1.0 : -1.0, step = fabs(o->step);
   bordered b;
+  memset(&b, 0, sizeof b);   /* freed on every path, even before bordered_init */
   double *z = malloc(((size_t)n + 1) * sizeof *z), *zold = malloc(((size_t)n + 1) * sizeof *zold);
   double *zt = malloc(((size_t)n + 1) * sizeof *zt);
   double *fs = malloc(((size_t)n + 1) * sizeof *fs), *us = malloc(((size_t)n + 1) * sizeof *us);
   newton_kinsol *nk = NULL;
   int rc = 0;
   if (!z || !zold || !zt || !fs || !us || bordered_init(&b, s, o)) {
-    snprintf(res->message, sizeof res->message, "out of memory");
-    rc = 1;
+    snprintf(res->message, sizeof res->message, "arclength continuation: out of memory");
+    res->failed = 1;
     goto out;
   }
   nk = nk_create(n + 1, b.nnz, b.colptr, b.rowind, bordered_residual, bordered_jacobian, &b, 30, 1e-8,
                  res->message, sizeof res->message);
-  if (!nk) { rc = 1; goto out; }
+  if (!nk) { res->failed = 1; goto out; }
 
   cont_point pt = { o->start, 0, 0, 0 };
   rc = cb && cb(s, q, &pt, user);
@@ -375,7 +385,7 @@ static int run_arclength(gallop_system *s, double *q, const cont_options *o, con
     static_options so;
     static_options_default(&so);
     static_solver *ss = static_solver_create(s, &so, res->message, sizeof res->message);
-    if (!ss) { rc = 1; goto out; }
+    if (!ss) { res->failed = 1; goto out; }
     static_result sr;
     memset(&sr, 0, sizeof sr);
     memcpy(zt, z, ((size_t)n + 1) * sizeof *z);
@@ -472,8 +482,15 @@ out:
 int continuation_run(gallop_system *s, double *q, const cont_options *o, cont_callback cb,
                      void *user, cont_result *res)
 {
-  if (!(fabs(o->step) > 0.0)) {
-    snprintf(res->message, sizeof res->message, "continuation: the step must be non-zero");
+  if (!(fabs(o->step) > 0.0) || !isfinite(o->step) || !isfinite(o->start) || !isfinite(o->stop)) {
+    snprintf(res->message, sizeof res->message, "continuation: the range must be finite and the step non-zero");
+    res->failed = 1;
+    return 1;
+  }
+  if (cont_grid_points(fmin(o->start, o->stop), fmax(o->start, o->stop), fabs(o->step)) < 0) {
+    snprintf(res->message, sizeof res->message,
+             "continuation: %g to %g in steps of %g is more than %d points", o->start, o->stop,
+             fabs(o->step), CONT_MAX_GRID);
     res->failed = 1;
     return 1;
   }

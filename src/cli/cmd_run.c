@@ -50,6 +50,8 @@ typedef struct {
   double maxabs[5];
   double duration, t_wall0, t_last_progress;
   int progress, drawn;
+  int write_failed;     /* the CSV could not be written: the run stops */
+  double t_last;        /* time of the last row written                */
 } run_output;
 
 static int run_row(void *ctx, double t, const double *y)
@@ -59,7 +61,11 @@ static int run_row(void *ctx, double t, const double *y)
   dyn_stations_eval(&ro->st, y, h);
   if (ro->chosen) station_set_row(ro->chosen, ro->f, t, y);
   else fprintf(ro->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t, h[0], h[1], h[2], h[3], h[4]);
-  fflush(ro->f);
+  if (cli_flush(ro->f)) {
+    ro->write_failed = 1;
+    return 1;
+  }
+  ro->t_last = t;
   out_run_row(ro->extra, t, y);
   for (int k = 0; k < 5; k++) ro->maxabs[k] = fmax(ro->maxabs[k], fabs(h[k]));
   if (ro->progress) {
@@ -71,7 +77,8 @@ static int run_row(void *ctx, double t, const double *y)
       ro->drawn = 1;
     }
   }
-  return 0;
+  /* a signal: this row is written and flushed, the run stops here */
+  return cli_interrupted() ? 1 : 0;
 }
 
 int cmd_run(int argc, char **argv)
@@ -85,7 +92,7 @@ int cmd_run(int argc, char **argv)
   for (int i = 2; i < argc; i++) {
     const char *val = i + 1 < argc ? argv[i + 1] : NULL;
     if (!strcmp(argv[i], "--out") && val) { out = val; i++; }
-    else if (!strcmp(argv[i], "--wind")) { W = cli_double("--wind", val); i++; }
+    else if (!strcmp(argv[i], "--wind")) { W = cli_wind("--wind", val); i++; }
     else if (!strcmp(argv[i], "--duration")) { o.duration = cli_double("--duration", val); i++; }
     else if (!strcmp(argv[i], "--integrator") && val) { integrator = val; i++; }
     else if (!strcmp(argv[i], "--rtol")) { o.rtol = cli_double("--rtol", val); i++; }
@@ -109,6 +116,11 @@ int cmd_run(int argc, char **argv)
   if (!model_path || !out || isnan(o.duration)) { fputs(run_usage, stderr); return 2; }
   if (!(o.duration > 0.0) || !(o.output_step > 0.0) || !(o.rtol > 0.0) || !(o.atol > 0.0)) {
     fprintf(stderr, "gallop run: --duration, --output-step, --rtol and --atol must be > 0\n");
+    return 2;
+  }
+  if (o.duration / o.output_step > DYN_MAX_ROWS) {
+    fprintf(stderr, "gallop run: --duration / --output-step = %g rows, more than the %g allowed\n",
+            o.duration / o.output_step, (double)DYN_MAX_ROWS);
     return 2;
   }
   const dyn_integrator_type *T = dyn_integrator_find(integrator);
@@ -147,6 +159,7 @@ int cmd_run(int argc, char **argv)
     goto done;
   }
   if (stations && (status = station_set_init(&chosen, s, c->q, stations))) goto done;
+  cli_signals_install();
   f = cli_csv_open(out, stations ? chosen.header : "t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg", argc, argv);
   if (!f) { status = 1; goto done; }
   extra_open = 1;
@@ -198,7 +211,14 @@ int cmd_run(int argc, char **argv)
     fprintf(stderr, "gallop run: %s\n", res.message);
     status = 1;
   }
-  printf("completed = %s\n", rc ? "no" : "yes");
+  if (!rc && ro.write_failed) {
+    printf("completed = no (writing %s failed at t = %.9g s)\n", out, res.t);
+    status = 1;
+  } else if (!rc && cli_interrupted()) {
+    printf("completed = no (interrupted at t = %.9g s by %s)\n", ro.t_last, cli_signal_name());
+    status = cli_interrupt_status();
+  } else
+    printf("completed = %s\n", rc ? "no" : "yes");
   if (rc) {
     printf("failed_at = %.9g s\n", res.t);
     printf("return_code = %d\n", res.rc);
@@ -222,7 +242,7 @@ int cmd_run(int argc, char **argv)
 done:
   if (extra_open && out_run_close(&extra, stdout)) status = status ? status : 1;
   station_set_free(&chosen);
-  if (f && fclose(f)) status = status ? status : 1;
+  if (cli_close(f)) status = status ? status : 1;
   dyn_problem_free(&p);
   cli_start_free(&start);
   model_free(m);
