@@ -15,11 +15,30 @@ LDLIBS   := -lsundials_idas -lsundials_cvode -lsundials_arkode -lsundials_kinsol
 
 BUILD    := build
 DEBS     := gcc libc6-dev libsundials-dev libsuitesparse-dev libnlopt-dev liblapack-dev libconfig-dev \
-            libgsl-dev gnuplot-nox libcriterion-dev libarpack2-dev
+            libgsl-dev gnuplot-nox libcriterion-dev libarpack2-dev libopenmpi-dev openmpi-bin
 
 LIB_SRC  := $(filter-out src/cli/%,$(wildcard src/*/*.c))
 LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/%.o)
-CLI_OBJ  := $(patsubst %.c,$(BUILD)/%.o,$(wildcard src/cli/*.c))
+CLI_OBJ  := $(patsubst %.c,$(BUILD)/%.o,$(filter-out src/cli/study_mpi.c,$(wildcard src/cli/*.c)))
+
+# MPI for `gallop study` under mpirun (docs/study-format.md): on when mpicc
+# exists, off with `make MPI=0` (then gallop study runs serially only).  Only
+# src/cli/study_mpi.c includes mpi.h; gallop is linked with mpicc, the
+# library and the tests never see MPI.  Switching MPI rebuilds cmd_study.o.
+MPICC    ?= mpicc
+MPI      ?= $(if $(shell command -v $(MPICC) 2>/dev/null),1,0)
+GALLOP_LD := $(CC)
+ifeq ($(MPI),1)
+CLI_OBJ  += $(BUILD)/src/cli/study_mpi.o
+GALLOP_LD := $(MPICC)
+$(BUILD)/src/cli/study_mpi.o: src/cli/study_mpi.c
+	@mkdir -p $(dir $@)
+	$(MPICC) $(CFLAGS) -MMD -MP -c $< -o $@
+$(BUILD)/src/cli/cmd_study.o: CFLAGS += -DGALLOP_MPI
+endif
+$(BUILD)/src/cli/cmd_study.o: $(BUILD)/mpi-$(MPI).stamp
+$(BUILD)/mpi-$(MPI).stamp:
+	@mkdir -p $(BUILD) && rm -f $(BUILD)/mpi-*.stamp && touch $@
 TEST_SRC := $(wildcard tests/*.c)
 TEST_OBJ := $(TEST_SRC:%.c=$(BUILD)/%.o)
 DEPS     := $(LIB_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(TEST_OBJ:.o=.d)
@@ -48,8 +67,8 @@ $(BUILD)/%.o: %.c
 $(BUILD)/libgallop.a: $(LIB_OBJ)
 	$(AR) rcs $@ $^
 
-$(GALLOP): $(CLI_OBJ) $(BUILD)/libgallop.a
-	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
+$(GALLOP): $(CLI_OBJ) $(BUILD)/libgallop.a $(BUILD)/mpi-$(MPI).stamp
+	$(GALLOP_LD) $(CFLAGS) -o $@ $(CLI_OBJ) $(BUILD)/libgallop.a $(LDLIBS)
 
 $(TESTBIN): $(TEST_OBJ) $(BUILD)/libgallop.a
 	$(CC) $(CFLAGS) -o $@ $^ -lcriterion $(LDLIBS)

@@ -19,11 +19,15 @@ int cmd_onset(int argc, char **argv);
 int cmd_run(int argc, char **argv);
 int cmd_compare(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
+int cmd_study(int argc, char **argv);
 
 /* Remove every `--set KEY=VALUE` (and `--set=KEY=VALUE`) from argv, keeping
  * them for cli_read_model, so that every command takes them.  0, or 2 after
  * a usage message. */
 int cli_take_sets(int *argc, char **argv);
+
+/* Whether this invocation had --set overrides. */
+int cli_has_sets(void);
 
 /* Read a model, with the --set overrides, or print the reader's message and
  * return NULL. */

@@ -40,6 +40,11 @@ int cli_take_sets(int *argc, char **argv)
   return 0;
 }
 
+int cli_has_sets(void)
+{
+  return set_count > 0;
+}
+
 gallop_model *cli_read_model(const char *path)
 {
   char err[1024];

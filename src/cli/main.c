@@ -74,6 +74,11 @@ static const char usage[] =
   "      --cycles N --tol R    settled: amplitude change <= R over N cycles (5, 2e-3)\n"
   "      --rest-amplitude A    rest below A, m (1e-4); --seed-amplitude A (0.01 m)\n"
   "      --ice-angle DEG       override the model's ice angle\n"
+  "  study STUDY.cfg --out FILE [--resume] [--jobs N]\n"
+  "                          a parameter study: every case of the study file run as\n"
+  "                          its analysis with --set overrides, one CSV row per case;\n"
+  "                          under mpirun the cases are shared by the ranks\n"
+  "                          (docs/study-format.md)\n"
   "  help                    this text\n"
   "\n"
   "Every command takes --set KEY=VALUE (repeatable): override one model-file key,\n"
@@ -98,6 +103,7 @@ int main(int argc, char **argv)
   if (!strcmp(argv[1], "run")) return cmd_run(argc, argv);
   if (!strcmp(argv[1], "compare")) return cmd_compare(argc, argv);
   if (!strcmp(argv[1], "sweep")) return cmd_sweep(argc, argv);
+  if (!strcmp(argv[1], "study")) return cmd_study(argc, argv);
   fprintf(stderr, "gallop: unknown command '%s' (gallop help lists them)\n", argv[1]);
   return 2;
 }
