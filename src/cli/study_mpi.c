@@ -68,6 +68,7 @@ static int rank0(const study_job *j, int nranks)
   const int slots_total = nranks * j->jobs;
   int active = nranks - 1, status = 0, *chunk = malloc(sizeof *chunk * CHUNK_MAX);
   long messages = 0;
+  double book = 0; /* s rank 0 spends on messages and rows, not on its own cases */
   char *buf = NULL;
   int bufcap = 0;
   while (active > 0 || (e && study_exec_running(e)) || (e && !q.stop && q.next < q.ntodo)) {
@@ -84,6 +85,7 @@ static int rank0(const study_job *j, int nranks)
     MPI_Status st;
     MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
     if (flag) {
+      const double t0 = now();
       busy = 1;
       messages++;
       if (st.MPI_TAG == TAG_ROWS) {
@@ -116,6 +118,7 @@ static int rank0(const study_job *j, int nranks)
         MPI_Send(chunk, n, MPI_INT, st.MPI_SOURCE, TAG_WORK, MPI_COMM_WORLD);
         if (n == 0) active--;
       }
+      book += now() - t0;
     }
     if (!busy) sleep_ms();
   }
@@ -124,6 +127,8 @@ static int rank0(const study_job *j, int nranks)
   if (study_exec_interrupted()) { fprintf(stderr, "gallop study: interrupted: the cases in flight were killed\n"); status = 1; }
   if (q.stop && q.stop_msg[0]) { fprintf(stderr, "gallop study: %s\n", q.stop_msg); status = 1; }
   printf("messages_at_rank_0 = %ld\n", messages);
+  printf("rank_0_bookkeeping = %.3f ms per case received (messages, rows written)\n",
+         q.next > 0 ? 1e3 * book / q.next : 0.0);
   if (study_out_close(o, stdout)) status = 1;
   return status;
 }

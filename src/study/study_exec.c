@@ -107,7 +107,10 @@ int study_exec_start(study_exec *e, int c)
   sl->c = c;
   sl->t0 = now();
   pid_t pid;
-  const int rc = posix_spawn(&pid, e->exe, &fa, NULL, argv, environ);
+  /* /proc/self/exe, resolved in the child before its exec, is the very
+   * binary of this study even when build/gallop is relinked meanwhile */
+  const int rc = posix_spawn(&pid, access("/proc/self/exe", X_OK) ? e->exe : "/proc/self/exe", &fa, NULL, argv,
+                             environ);
   posix_spawn_file_actions_destroy(&fa);
   free(argv);
   sl->spawn_errno = rc;

@@ -285,8 +285,8 @@ static int expand(rd *r, study *s, const config_setting_t *root)
       const study_param *p = &s->p[j];
       const double x = u[c * s->np + j];
       char buf[64];
-      if (!p->has_range) snprintf(buf, sizeof buf, "%s", p->values[(int)fmin(x * p->nvalues, p->nvalues - 1)]);
-      else if (p->integer) snprintf(buf, sizeof buf, "%ld", (long)p->lo + (long)fmin(floor(x * (p->hi - p->lo + 1)), p->hi - p->lo));
+      /* values, or a range with a STEP: one of its values; A:B: a real in [A, B] */
+      if (p->nvalues) snprintf(buf, sizeof buf, "%s", p->values[(int)fmin(x * p->nvalues, p->nvalues - 1)]);
       else fmt_real(buf, sizeof buf, p->lo + x * (p->hi - p->lo));
       s->value[c * s->np + j] = strdup(buf);
     }

@@ -1,0 +1,332 @@
+/*
+ * test_study.c -- parameter studies (study.h, `gallop study`).
+ *
+ * The reference for every row is the single command a user would type,
+ * `gallop onset MODEL --set k=v ...`, run here separately and read with its
+ * own output format; the expansion of a study (grid order, zip, random with
+ * a seed, Latin hypercube strata, derived values) is checked against what
+ * the study file says, written out by hand.  The end-to-end tests run
+ * build/gallop (make test builds it first) on the fast Den Hartog test
+ * cable, coarsened to 8 elements and a 1 m/s sweep: ~0.1 s a case.
+ */
+#include <criterion/criterion.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "study/study.h"
+#include "study/study_expr.h"
+
+/* the binary: $GALLOP, default build/gallop (a shell variable of run()) */
+#define GALLOP "\"$G\""
+#define MODEL "models/verification/den_hartog_taut.cfg"
+
+static char dir[64];
+
+static void make_dir(void)
+{
+  snprintf(dir, sizeof dir, "/tmp/gallop_study_XXXXXX");
+  cr_assert_not_null(mkdtemp(dir));
+}
+
+/* Write a study file in dir: the model (absolute) and the body. */
+static void write_study(const char *name, const char *analysis, const char *body, char *path, size_t n)
+{
+  char cwd[1024];
+  cr_assert_not_null(getcwd(cwd, sizeof cwd));
+  snprintf(path, n, "%s/%s", dir, name);
+  FILE *f = fopen(path, "w");
+  cr_assert_not_null(f);
+  fprintf(f, "model = \"%s/%s\";\nanalysis = \"%s\";\n%s", cwd, MODEL, analysis, body);
+  fclose(f);
+}
+
+static char *slurp(const char *path)
+{
+  FILE *f = fopen(path, "r");
+  if (!f) return NULL;
+  static char buf[1 << 17];
+  const size_t n = fread(buf, 1, sizeof buf - 1, f);
+  buf[n] = 0;
+  fclose(f);
+  return strdup(buf);
+}
+
+/* Run a shell command; its exit status, stdout+stderr in *out (malloc'd). */
+static int run(const char *cmd, char **out)
+{
+  char full[4096], log[128];
+  snprintf(log, sizeof log, "%s/cmd.log", dir);
+  snprintf(full, sizeof full, "G=${GALLOP:-build/gallop}; { %s; } > %s 2>&1", cmd, log);
+  const int st = system(full);
+  if (out) *out = slurp(log);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+/* The rows of a study CSV without the header and the wall_time_s column,
+ * sorted, as one string: the content the run must determine. */
+static int cmp_str(const void *a, const void *b) { return strcmp(*(char *const *)a, *(char *const *)b); }
+static char *rows_sorted(const char *csv, int *nrows)
+{
+  char *t = slurp(csv);
+  cr_assert_not_null(t, "no file %s", csv);
+  char *rows[256];
+  int n = 0;
+  char *save, *l = strtok_r(t, "\n", &save); /* the header */
+  while ((l = strtok_r(NULL, "\n", &save)) && n < 256) {
+    char *c = strrchr(l, ',');
+    cr_assert_not_null(c);
+    *c = 0;
+    rows[n++] = l;
+  }
+  qsort(rows, (size_t)n, sizeof *rows, cmp_str);
+  size_t len = 1;
+  for (int k = 0; k < n; k++) len += strlen(rows[k]) + 1;
+  char *s = malloc(len);
+  s[0] = 0;
+  for (int k = 0; k < n; k++) strcat(strcat(s, rows[k]), "\n");
+  free(t);
+  *nrows = n;
+  return s;
+}
+
+/* Eight onset cases: 4 ice angles x 2 damping ratios, on 8 elements (a
+ * one-value parameter with a derived aero.elements). */
+static const char onset8[] =
+  "options = { wind_range = \"5:25\"; step = 1.0; };\n"
+  "parameters = (\n"
+  "  { key = \"cable.elements\"; values = [8];\n"
+  "    derived = ( { key = \"aero.elements\"; value = \"{x / 2:int}\"; } ); },\n"
+  "  { key = \"ice.angle\"; range = \"0:15:5\"; },\n"
+  "  { key = \"damping.ratio\"; values = [0.005, 0.008]; }\n"
+  ");\n";
+
+static int mpi_available(void)
+{
+  char *out;
+  const int rc = run("command -v mpirun && ldd " GALLOP " | grep -q libmpi", &out);
+  free(out);
+  return rc == 0;
+}
+
+Test(study, serial_and_mpi_rows_match_single_commands, .timeout = 240)
+{
+  make_dir();
+  char st[256], cmd[2048], csv1[300], csv2[300], *out;
+  write_study("s.cfg", "onset", onset8, st, sizeof st);
+  snprintf(csv1, sizeof csv1, "%s/serial.csv", dir);
+  snprintf(cmd, sizeof cmd, GALLOP " study %s --out %s --jobs 2", st, csv1);
+  cr_assert_eq(run(cmd, &out), 0, "%s", out);
+  cr_assert_not_null(strstr(out, "ok = 8"), "%s", out);
+  free(out);
+  char *t = slurp(csv1);
+  cr_assert(!strncmp(t, "case,cable.elements,ice.angle,damping.ratio,onset,onset_mode,restabilization,"
+                        "restabilization_mode,crossings,status,message,wall_time_s\n", 130), "%s", t);
+  /* every row against `gallop onset --set ...` itself */
+  static const char *const angle[] = { "0", "5", "10", "15" }, *const zeta[] = { "0.005", "0.008" };
+  int galloping = 0;
+  for (int c = 0; c < 8; c++) {
+    snprintf(cmd, sizeof cmd, GALLOP " onset " MODEL " --set cable.elements=8 --set aero.elements=4 --set ice.angle=%s"
+             " --set damping.ratio=%s --wind-range 5:25 --step 1.0 --out %s/one.csv", angle[c / 2], zeta[c % 2], dir);
+    cr_assert_eq(run(cmd, &out), 0, "%s", out);
+    char want[256] = "none", mode[128] = "none";
+    const char *o = strstr(out, "\nonset = ");
+    cr_assert_not_null(o, "%s", out);
+    if (strncmp(o, "\nonset = none", 13)) {
+      cr_assert_eq(sscanf(o, "\nonset = %255s m/s (mode %127[^,]", want, mode), 2);
+      galloping++;
+    }
+    char row[512];
+    snprintf(row, sizeof row, "\n%d,8,%s,%s,%s,%s,", c, angle[c / 2], zeta[c % 2], want, mode);
+    cr_expect_not_null(strstr(t, row), "case %d: the study has no row starting %s\n%s", c, row + 1, t);
+    free(out);
+  }
+  cr_expect_geq(galloping, 2, "the test study should contain galloping cases");
+  free(t);
+  if (!mpi_available()) cr_skip_test("gallop built without MPI (MPI=0) or no mpirun: the MPI half is not run");
+  snprintf(csv2, sizeof csv2, "%s/mpi.csv", dir);
+  snprintf(cmd, sizeof cmd, "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
+           "mpirun -n 2 " GALLOP " study %s --out %s", st, csv2);
+  cr_assert_eq(run(cmd, &out), 0, "%s", out);
+  cr_assert_not_null(strstr(out, "ranks = 2 (MPI"), "%s", out);
+  free(out);
+  int n1, n2;
+  char *a = rows_sorted(csv1, &n1), *b = rows_sorted(csv2, &n2);
+  cr_expect_eq(n1, 8);
+  cr_expect_eq(n2, 8);
+  cr_expect_str_eq(a, b, "serial and MPI rows differ:\n%s\n---\n%s", a, b);
+  free(a), free(b);
+}
+
+Test(study, resume_completes_a_truncated_file_without_recomputing, .timeout = 120)
+{
+  make_dir();
+  char st[256], cmd[1024], csv[300], *out;
+  write_study("s.cfg", "onset", onset8, st, sizeof st);
+  snprintf(csv, sizeof csv, "%s/r.csv", dir);
+  snprintf(cmd, sizeof cmd, GALLOP " study %s --out %s", st, csv);
+  cr_assert_eq(run(cmd, &out), 0, "%s", out);
+  free(out);
+  char *full = slurp(csv);
+  /* keep the header, three rows and half of the fourth (a kill mid-write) */
+  const char *p = full;
+  for (int k = 0; k < 4; k++) p = strchr(p, '\n') + 1;
+  const size_t keep = (size_t)(p - full), torn = keep + (size_t)(strchr(p, '\n') - p) / 2;
+  FILE *f = fopen(csv, "w");
+  fwrite(full, 1, torn, f);
+  fclose(f);
+  cr_assert_neq(run(cmd, &out), 0, "a study must not overwrite an existing file without --resume");
+  free(out);
+  snprintf(cmd, sizeof cmd, GALLOP " study %s --out %s --resume", st, csv);
+  cr_assert_eq(run(cmd, &out), 0, "%s", out);
+  cr_expect_not_null(strstr(out, "skipped = 3"), "%s", out);
+  cr_expect_not_null(strstr(out, "ok = 5"), "%s", out);
+  free(out);
+  char *after = slurp(csv);
+  /* the three rows kept, byte for byte (their wall times included: not rerun) */
+  cr_expect(!strncmp(after, full, keep), "the rows kept were changed");
+  int n;
+  char *a = rows_sorted(csv, &n);
+  cr_expect_eq(n, 8, "%s", after);
+  for (int c = 0; c < 8; c++) {
+    char key[16];
+    snprintf(key, sizeof key, "%s%d,", c ? "\n" : "", c);
+    cr_expect(c ? strstr(a, key) != NULL : !strncmp(a, key, strlen(key)), "case %d missing:\n%s", c, a);
+  }
+  free(a), free(full), free(after);
+}
+
+Test(study, a_failing_case_is_recorded_and_the_others_run, .timeout = 60)
+{
+  make_dir();
+  char st[256], cmd[1024], csv[300], *out;
+  /* the model reader accepts any mode name; the damping fit fails on a
+   * mode the 8-element mesh does not have (out-of-plane-40) */
+  write_study("f.cfg", "onset",
+              "options = { wind_range = \"5:25\"; step = 1.0; };\n"
+              "parameters = (\n"
+              "  { key = \"cable.elements\"; values = [8]; derived = ( { key = \"aero.elements\"; value = \"4\"; } ); },\n"
+              "  { name = \"fit_mode\"; values = [1, 40, 2];\n"
+              "    derived = ( { key = \"damping.modes\"; value = \"[\\\"out-of-plane-{x:int}\\\", \\\"in-plane-symmetric-1\\\"]\"; } ); }\n"
+              ");\n", st, sizeof st);
+  snprintf(csv, sizeof csv, "%s/f.csv", dir);
+  snprintf(cmd, sizeof cmd, GALLOP " study %s --out %s", st, csv);
+  cr_assert_eq(run(cmd, &out), 0, "%s", out);
+  cr_expect_not_null(strstr(out, "failed = 1"), "%s", out);
+  cr_expect_not_null(strstr(out, "ok = 2"), "%s", out);
+  free(out);
+  char *t = slurp(csv);
+  const char *bad = strstr(t, "\n1,8,40,");
+  cr_assert_not_null(bad, "%s", t);
+  cr_expect_not_null(strstr(bad, ",failed,"), "%s", t);
+  cr_expect_not_null(strstr(bad, "out-of-plane-40"), "the message must say why: %s", t);
+  cr_expect(strstr(t, "\n0,8,1,") && strstr(strstr(t, "\n0,8,1,"), ",ok,"), "%s", t);
+  cr_expect(strstr(t, "\n2,8,2,") && strstr(strstr(t, "\n2,8,2,"), ",ok,"), "%s", t);
+  free(t);
+}
+
+Test(study, an_unknown_key_or_rejected_value_stops_before_any_case, .timeout = 30)
+{
+  make_dir();
+  char st[256], cmd[1024], csv[300], *out;
+  write_study("u.cfg", "onset",
+              "parameters = (\n"
+              "  { key = \"ice.angle\"; range = \"0:10:5\"; },\n"
+              "  { key = \"ice.angel\"; values = [1.0]; }\n"
+              ");\n", st, sizeof st);
+  snprintf(csv, sizeof csv, "%s/u.csv", dir);
+  snprintf(cmd, sizeof cmd, GALLOP " study %s --out %s", st, csv);
+  cr_assert_eq(run(cmd, &out), 1, "%s", out);
+  char where[300];
+  snprintf(where, sizeof where, "%s:5: parameter 'ice.angel'", st);
+  cr_expect_not_null(strstr(out, where), "want '%s' in: %s", where, out);
+  cr_expect_not_null(strstr(out, "unknown key"), "%s", out);
+  cr_expect_neq(access(csv, F_OK), 0, "nothing may run (no output file)");
+  free(out);
+  /* a value the reader rejects, in the third case of the range */
+  write_study("v.cfg", "onset", "parameters = (\n  { key = \"ice.angle\"; range = \"340:380:20\"; }\n);\n", st, sizeof st);
+  snprintf(cmd, sizeof cmd, GALLOP " study %s --out %s", st, csv);
+  cr_assert_eq(run(cmd, &out), 1, "%s", out);
+  snprintf(where, sizeof where, "%s:4: parameter 'ice.angle' = 380 (case 2)", st);
+  cr_expect_not_null(strstr(out, where), "want '%s' in: %s", where, out);
+  cr_expect_not_null(strstr(out, "[-360, 360]"), "the reader's own message: %s", out);
+  cr_expect_neq(access(csv, F_OK), 0);
+  free(out);
+}
+
+/* The expansion, without running anything. */
+static study *read_body(const char *body)
+{
+  make_dir();
+  char st[256], err[1024];
+  write_study("e.cfg", "static", body, st, sizeof st);
+  study *s = study_read(st, err, sizeof err);
+  cr_assert_not_null(s, "%s", err);
+  return s;
+}
+
+Test(study, grid_zip_and_derived_values)
+{
+  study *s = read_body("parameters = ( { key = \"ice.angle\"; range = \"0:10:5\"; },\n"
+                       "  { key = \"ice.eccentricity\"; values = [0.0, 0.001]; } );\n");
+  cr_assert_eq(s->ncases, 6);
+  static const char *const want[6][2] = { { "0", "0.0" }, { "0", "0.001" }, { "5", "0.0" },
+                                          { "5", "0.001" }, { "10", "0.0" }, { "10", "0.001" } };
+  for (int c = 0; c < 6; c++)
+    for (int j = 0; j < 2; j++) cr_expect_str_eq(s->value[c * 2 + j], want[c][j], "case %d param %d", c, j);
+  cr_expect_str_eq(s->sets[3][1], "ice.eccentricity=0.001");
+  study_free(s);
+  s = read_body("combine = \"zip\";\nparameters = ( { key = \"ice.angle\"; values = [1.5, 2.5]; },\n"
+                "  { name = \"yaw\"; values = [90, 30];\n"
+                "    derived = ( { key = \"wind.direction\"; value = \"[{cosd(x)}, {sind(x)}, 0.0]\"; } ); } );\n");
+  cr_assert_eq(s->ncases, 2);
+  cr_expect_str_eq(s->sets[0][1], "wind.direction=[0.0, 1.0, 0.0]");
+  /* cos 30 = sqrt(3)/2 = 0.866025403784439, sin 30 = 1/2 */
+  cr_expect_str_eq(s->sets[1][1], "wind.direction=[0.866025403784439, 0.5, 0.0]");
+  cr_expect_str_eq(s->sets[1][0], "ice.angle=2.5");
+  char err[256];
+  cr_expect_eq(study_validate(s, err, sizeof err), 0, "%s", err);
+  study_free(s);
+  double v;
+  cr_expect_eq(study_expr_eval("2^3 - -4 / (1 + 1) * sqrt(16)", 0, &v, err, sizeof err), 0, "%s", err);
+  cr_expect_float_eq(v, 16.0, 1e-15);
+  char buf[64];
+  cr_expect_eq(study_expr_expand("{x / 2:int}", 15, buf, sizeof buf, err, sizeof err), -1, "7.5 is no integer");
+  cr_expect_eq(study_expr_expand("{x / 2:int}", 16, buf, sizeof buf, err, sizeof err), 0);
+  cr_expect_str_eq(buf, "8");
+}
+
+Test(study, random_is_reproducible_and_latin_hypercube_stratified)
+{
+  const char body[] = "combine = \"random\"; samples = 20; seed = %d; sampling = \"%s\";\n"
+                      "parameters = ( { key = \"ice.angle\"; range = \"-10:30\"; },\n"
+                      "  { key = \"cable.elements\"; range = \"8:12:1\";\n"
+                      "    derived = ( { key = \"aero.elements\"; value = \"{x:int}\"; } ); } );\n";
+  char b[1024];
+  snprintf(b, sizeof b, body, 7, "latin");
+  study *s1 = read_body(b), *s2 = read_body(b);
+  snprintf(b, sizeof b, body, 8, "latin");
+  study *s3 = read_body(b);
+  cr_assert_eq(s1->ncases, 20);
+  int same3 = 0, strata[20] = { 0 }, ints[5] = { 0 };
+  for (int c = 0; c < 20; c++) {
+    cr_expect_str_eq(s1->value[2 * c], s2->value[2 * c], "same seed, case %d", c);
+    cr_expect_str_eq(s1->value[2 * c + 1], s2->value[2 * c + 1]);
+    same3 += !strcmp(s1->value[2 * c], s3->value[2 * c]);
+    const double a = atof(s1->value[2 * c]);
+    cr_assert(a >= -10 && a <= 30, "%g outside the range", a);
+    strata[(int)fmin(19, floor((a + 10) / 40 * 20))]++;
+    const int e = atoi(s1->value[2 * c + 1]);
+    cr_assert(e >= 8 && e <= 12 && !strchr(s1->value[2 * c + 1], '.'), "%s: an integer of 8..12", s1->value[2 * c + 1]);
+    ints[e - 8]++;
+  }
+  cr_expect_lt(same3, 2, "another seed gives other values");
+  for (int k = 0; k < 20; k++) cr_expect_eq(strata[k], 1, "Latin hypercube: one sample in each of the 20 strata (%d: %d)", k, strata[k]);
+  /* 20 samples over 5 integers, stratified: exactly 4 each */
+  for (int k = 0; k < 5; k++) cr_expect_eq(ints[k], 4, "integer %d drawn %d times", k + 8, ints[k]);
+  study_free(s1), study_free(s2), study_free(s3);
+}
