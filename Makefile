@@ -88,10 +88,13 @@ $(BENCHBIN): bench/bench.c $(BUILD)/libgallop.a
 	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
 
 # Performance on one core (not part of the tests): bench/results.csv and the
-# table for docs/performance.md.
+# table for docs/performance.md; then the cost of gallop study on 1 and 2
+# MPI ranks (bench/study.sh: bench/study_results.csv).
 bench: deps
 	$(MAKE) --no-print-directory $(BENCHBIN)
 	taskset -c 0 $(BENCHBIN) $(CURDIR)
+	$(MAKE) --no-print-directory $(GALLOP)
+	GALLOP=$(GALLOP) bench/study.sh
 
 # The paper's figures and tables, from nothing (scripts/paper.sh says what).
 paper: deps

@@ -111,6 +111,10 @@ gnuplot scripts/fig2.gp
 gnuplot scripts/fig3.gp
 gnuplot scripts/fig_growth.gp
 gnuplot scripts/fig4.gp
+# The maps of the onset over ice angle x eccentricity and against the wind's
+# yaw (gallop study on 2 MPI ranks, issue 15): results/onset_map.csv, .png
+say "onset maps (gallop study, scripts/onset_map.sh)"
+GALLOP="$GALLOP" scripts/onset_map.sh
 rm -rf "$tmp"
 say "done in $(( $(date +%s) - start )) s"
 echo "make paper took $(( $(date +%s) - start )) s"

@@ -25,6 +25,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "analysis/dynamics.h"
 #include "study_driver.h"
 
 enum { TAG_REQ = 1, TAG_WORK = 2, TAG_ROWS = 3 };
@@ -35,12 +36,8 @@ int study_mpi_launched(void)
   return getenv("OMPI_COMM_WORLD_SIZE") || getenv("PMI_SIZE") || getenv("PMIX_RANK") || getenv("PMI_RANK");
 }
 
-static double now(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
+/* the monotonic wall clock of the dynamics (s) */
+#define now dyn_clock
 
 static void sleep_ms(void)
 {

@@ -5,6 +5,7 @@
  * child's `name = value unit` summary lines.
  */
 #define _POSIX_C_SOURCE 200809L
+#include "analysis/dynamics.h"
 #include "study/study_exec.h"
 
 #include <errno.h>
@@ -42,12 +43,8 @@ static volatile sig_atomic_t interrupted;
 void study_exec_interrupt(void) { interrupted = 1; }
 int study_exec_interrupted(void) { return interrupted; }
 
-static double now(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
+/* the monotonic wall clock of the dynamics (s) */
+#define now dyn_clock
 
 study_exec *study_exec_create(const study *s, const char *exe, int slots, char *err, size_t errlen)
 {

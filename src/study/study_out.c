@@ -3,6 +3,7 @@
  * per case, a progress line on a terminal and a summary at the end.
  */
 #define _POSIX_C_SOURCE 200809L
+#include "analysis/dynamics.h"
 #include "study/study_out.h"
 
 #include <errno.h>
@@ -21,12 +22,8 @@ struct study_out {
   double t0;
 };
 
-static double now(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
+/* the monotonic wall clock of the dynamics (s) */
+#define now dyn_clock
 
 /* Read the rows of a resumed file into done[], cutting a torn last row. */
 static int read_existing(study_out *o, char *done, char *err, size_t errlen)
