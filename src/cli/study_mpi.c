@@ -45,6 +45,19 @@ static void sleep_ms(void)
   nanosleep(&ts, NULL);
 }
 
+/* Wait for a request without Open MPI's busy polling: a rank waiting for
+ * another (at the start while rank 0 validates, at the end while the last
+ * cases run) must leave the cores to the cases. */
+static void wait_idle(MPI_Request *r)
+{
+  int done = 0;
+  for (;;) {
+    MPI_Test(r, &done, MPI_STATUS_IGNORE);
+    if (done) return;
+    sleep_ms();
+  }
+}
+
 /* Rank 0: the queue, the file, and cases of its own. */
 static int rank0(const study_job *j, int nranks)
 {
@@ -53,7 +66,9 @@ static int rank0(const study_job *j, int nranks)
   study_out *o = NULL;
   if (ok && !(o = study_out_open(j->s, j->out, j->resume, j->progress, err, sizeof err))) ok = 0;
   if (!ok) fprintf(stderr, "gallop study: %s\n", err);
-  MPI_Bcast(&ok, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  MPI_Request r;
+  MPI_Ibcast(&ok, 1, MPI_INT, 0, MPI_COMM_WORLD, &r);
+  wait_idle(&r);
   if (!ok) return 1;
   printf("study = %s\nmodel = %s\nanalysis = %s\nranks = %d (MPI, %d at a time on each)\n", j->s->path, j->s->model,
          j->s->analysis, nranks, j->jobs);
@@ -134,7 +149,9 @@ static int rank0(const study_job *j, int nranks)
 static int worker(const study_job *j)
 {
   int ok;
-  MPI_Bcast(&ok, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  MPI_Request r;
+  MPI_Ibcast(&ok, 1, MPI_INT, 0, MPI_COMM_WORLD, &r);
+  wait_idle(&r);
   if (!ok) return 1;
   char err[2048];
   study_exec *e = study_exec_create(j->s, j->exe, j->jobs, err, sizeof err);
@@ -146,8 +163,8 @@ static int worker(const study_job *j)
   for (;;) {
     MPI_Send(&want, 1, MPI_INT, 0, TAG_REQ, MPI_COMM_WORLD);
     MPI_Status st;
-    int n;
-    MPI_Probe(0, TAG_WORK, MPI_COMM_WORLD, &st);
+    int n, flag = 0;
+    while (MPI_Iprobe(0, TAG_WORK, MPI_COMM_WORLD, &flag, &st), !flag) sleep_ms();
     MPI_Get_count(&st, MPI_INT, &n);
     list = realloc(list, sizeof *list * (size_t)(n + 1));
     MPI_Recv(list, n, MPI_INT, 0, TAG_WORK, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
@@ -187,6 +204,9 @@ int study_run_mpi(const study_job *j)
   study_job k = *j;
   if (rank) k.progress = 0;
   const int rc = rank == 0 ? rank0(&k, size) : worker(&k);
+  MPI_Request r;
+  MPI_Ibarrier(MPI_COMM_WORLD, &r);
+  wait_idle(&r);
   MPI_Finalize();
   return rc;
 }
