@@ -255,7 +255,10 @@ static void finish(study_exec *e, slot *sl, int status, int timed_out, study_don
   row[n] = 0;
   for (int k = 0; k < s->nsummary; k++) {
     char v[256];
-    summary_value(out, s->summary[k], v, sizeof v);
+    /* a failed command's summary lines are not results (an onset search cut
+     * short prints "onset = none"): its row keeps them empty */
+    if (code == 0) summary_value(out, s->summary[k], v, sizeof v);
+    else v[0] = 0;
     if (code == 0 && !v[0]) snprintf(v, sizeof v, "none");
     put(&row, &n, &cap, v, 1);
   }
