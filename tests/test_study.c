@@ -222,7 +222,7 @@ Test(study, a_failing_case_is_recorded_and_the_others_run, .timeout = 60)
   char *t = slurp(csv);
   const char *bad = strstr(t, "\n1,8,40,");
   cr_assert_not_null(bad, "%s", t);
-  cr_expect_not_null(strstr(bad, ",failed,"), "%s", t);
+  cr_expect(!strncmp(bad, "\n1,8,40,,,,,,failed,", 20), "a failed case has no summary values: %s", t);
   cr_expect_not_null(strstr(bad, "out-of-plane-40"), "the message must say why: %s", t);
   cr_expect(strstr(t, "\n0,8,1,") && strstr(strstr(t, "\n0,8,1,"), ",ok,"), "%s", t);
   cr_expect(strstr(t, "\n2,8,2,") && strstr(strstr(t, "\n2,8,2,"), ",ok,"), "%s", t);
