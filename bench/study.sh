@@ -4,7 +4,7 @@
 #              N `check` cases (the cheapest command: read the model, print)
 #              against the same N commands started by the shell, and the
 #              bare start of the binary (`gallop help`)
-#   scaling    a subset of the onset map (S3, e = 1.68 mm, 12 ice angles) on
+#   scaling    a subset of the onset map (S3, e = 1.68 mm, 8 ice angles) on
 #              1 rank and on RANKS (default 2) MPI ranks, in the same run:
 #              wall time, cases per second, parallel efficiency
 #              T1 / (RANKS * T_RANKS), rank 0's bookkeeping per case
@@ -38,7 +38,7 @@ if command -v mpirun > /dev/null && ldd "$GALLOP" | grep -q libmpi; then
 model = "$PWD/models/benchmark/S3.cfg"; analysis = "onset";
 options = { wind_range = "0:30"; };
 parameters = ( { key = "ice.eccentricity"; values = [0.00168]; },
-               { key = "ice.angle"; range = "0:330:30"; } );
+               { key = "ice.angle"; range = "0:315:45"; } );
 CFG
   mpi=(mpirun)
   [ "$(id -u)" -eq 0 ] && mpi+=(--allow-run-as-root)
