@@ -62,25 +62,26 @@ set xlabel "ice angle from downwind (deg)"
 set ylabel "galloping onset speed (m/s)"
 set xrange [-5:360]
 set xtics 0,45,360
-set yrange [0:34]
+set yrange [0:34.5]
 set grid
 set title "S3 benchmark cable: linear galloping onset (gallop study, wind 0-30 m/s)"
-set label 1 "no galloping in 0-30 m/s" at 2,31.9 left font ",10"
+set label 1 "+ : no galloping in 0-30 m/s (one row per eccentricity)      x : solver failed" at 180,33.6 center font ",10"
 set arrow 1 from -5,30 to 360,30 nohead dt 2 lc rgb "gray40"
 E = "0 0.00084 0.00168 0.00336"
 off(i) = 30.6 + 0.45 * (i - 1)
 ok(c) = strcol(9) eq "ok"
-plot for [i=1:4] "$out/onset_map.csv" every ::1 using 3:(column(2) == real(word(E, i)) && ok(0) && strcol(4) ne "none" ? column(4) : 1/0) \
+sorted = "< sort -t, -k1,1n $out/onset_map.csv | grep -v '^case'"
+plot for [i=1:4] sorted using 3:(column(2) == real(word(E, i)) && ok(0) && strcol(4) ne "none" ? column(4) : 1/0) \
        with linespoints pt 7 ps 0.7 lc i title sprintf("e = %.2f mm", 1000 * real(word(E, i))), \
-     for [i=1:4] "$out/onset_map.csv" every ::1 using 3:(column(2) == real(word(E, i)) && ok(0) && strcol(4) eq "none" ? off(i) : 1/0) \
+     for [i=1:4] sorted using 3:(column(2) == real(word(E, i)) && ok(0) && strcol(4) eq "none" ? off(i) : 1/0) \
        with points pt 1 ps 0.8 lc i notitle, \
-     for [i=1:4] "$out/onset_map.csv" every ::1 using 3:(column(2) == real(word(E, i)) && !ok(0) ? 33.5 : 1/0) \
+     for [i=1:4] sorted using 3:(column(2) == real(word(E, i)) && !ok(0) ? 32.6 : 1/0) \
        with points pt 2 ps 1.2 lc i notitle
 set output "$out/onset_yaw.png"
 set terminal pngcairo size 800,550 font ",11"
 unset label 1
 unset arrow 1
-set key inside top right title ""
+set key inside right center title ""
 set xlabel "yaw: angle between the wind and the cable (deg; 90 = normal)"
 set xrange [43:92]
 set xtics 45,5,90
@@ -89,8 +90,8 @@ set title "S3 at the ice angle 77.26 deg: onset against the wind direction"
 set arrow 1 from 43,30 to 92,30 nohead dt 2 lc rgb "gray40"
 set label 1 "no galloping in 0-30 m/s" at 44,31.9 left font ",10"
 W0 = system("awk -F, '\$2==90 && \$4+0>0 {print \$4}' $out/onset_yaw.csv")
-plot "$out/onset_yaw.csv" every ::1 using 2:(strcol(9) eq "ok" && strcol(4) ne "none" ? column(4) : 1/0) with linespoints pt 7 lw 2 title "onset (gallop study)", \
-     "$out/onset_yaw.csv" every ::1 using 2:(strcol(9) eq "ok" && strcol(4) eq "none" ? 31 : 1/0) with points pt 1 ps 1.5 title "no galloping", \
+plot "< sort -t, -k1,1n $out/onset_yaw.csv | grep -v '^case'" using 2:(strcol(9) eq "ok" && strcol(4) ne "none" ? column(4) : 1/0) with linespoints pt 7 lw 2 title "onset (gallop study)", \
+     "< sort -t, -k1,1n $out/onset_yaw.csv | grep -v '^case'" using 2:(strcol(9) eq "ok" && strcol(4) eq "none" ? 31 : 1/0) with points pt 1 ps 1.5 title "no galloping", \
      (W0 eq "" ? 1/0 : real(W0) / sin(x * pi / 180)) with lines dt 3 lw 2 title "onset at 90 deg / sin(yaw) (normal component)"
 GP
 say "figures $out/onset_map.png, $out/onset_yaw.png"
