@@ -15,7 +15,8 @@ LDLIBS   := -lsundials_idas -lsundials_cvode -lsundials_arkode -lsundials_kinsol
 
 BUILD    := build
 DEBS     := gcc libc6-dev libsundials-dev libsuitesparse-dev libnlopt-dev liblapack-dev libconfig-dev \
-            libgsl-dev gnuplot-nox libcriterion-dev libarpack2-dev libopenmpi-dev openmpi-bin
+            libgsl-dev gnuplot-nox libcriterion-dev libarpack2-dev \
+            python3-meshio libopenmpi-dev openmpi-bin
 
 LIB_SRC  := $(filter-out src/cli/%,$(wildcard src/*/*.c))
 LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/%.o)
@@ -25,6 +26,7 @@ CLI_OBJ  := $(patsubst %.c,$(BUILD)/%.o,$(filter-out src/cli/study_mpi.c,$(wildc
 # exists, off with `make MPI=0` (then gallop study runs serially only).  Only
 # src/cli/study_mpi.c includes mpi.h; gallop is linked with mpicc, the
 # library and the tests never see MPI.  Switching MPI rebuilds cmd_study.o.
+.DEFAULT_GOAL := all
 MPICC    ?= mpicc
 MPI      ?= $(if $(shell command -v $(MPICC) 2>/dev/null),1,0)
 GALLOP_LD := $(CC)

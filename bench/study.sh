@@ -7,7 +7,8 @@
 #   scaling    a subset of the onset map (S3, e = 1.68 mm, 8 ice angles) on
 #              1 rank and on RANKS (default 2) MPI ranks, in the same run:
 #              wall time, cases per second, parallel efficiency
-#              T1 / (RANKS * T_RANKS), rank 0's bookkeeping per case
+#              T1 / (RANKS * T_RANKS), the slots' utilization (sum of the
+#              cases' wall times / (RANKS * T_RANKS)), rank 0's bookkeeping
 # Writes bench/study_results.csv (metric,value,unit) and prints it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -54,6 +55,9 @@ CFG
   row map_subset_cases_per_s_1_rank "$(echo "$cases / $T1" | bc -l | xargs printf '%.4f')" 1/s
   row map_subset_cases_per_s_${RANKS}_ranks "$(echo "$cases / $T2" | bc -l | xargs printf '%.4f')" 1/s
   row parallel_efficiency_${RANKS}_ranks "$(echo "$T1 / ($RANKS * $T2)" | bc -l | xargs printf '%.3f')" ""
+  # how busy the slots were: the cases' own wall times over RANKS x T: what
+  # the distribution itself loses (idle slots, waits), whatever the machine
+  row slot_utilization_${RANKS}_ranks "$(awk -F, -v T="$T2" -v R="$RANKS" 'NR > 1 { s += $NF } END { printf "%.4f", s / (R * T) }' "$tmp/map2.csv")" ""
   row rank_0_bookkeeping "$(sed -n 's/^rank_0_bookkeeping = \([0-9.]*\) ms.*/\1/p' "$tmp/map2.txt")" "ms per case"
   row messages_at_rank_0 "$(sed -n 's/^messages_at_rank_0 = //p' "$tmp/map2.txt")" ""
   row rows_identical_1_and_${RANKS}_ranks "$same" ""

@@ -111,6 +111,10 @@ gnuplot scripts/fig2.gp
 gnuplot scripts/fig3.gp
 gnuplot scripts/fig_growth.gp
 gnuplot scripts/fig4.gp
+say "S1 at 10 m/s: support loads, tensions, envelope and mode shapes (scripts/loads_s1.sh)"
+GALLOP="$GALLOP" scripts/loads_s1.sh
+say "S1 at 10 m/s: the animated GIF (scripts/gif_s1.sh)"
+GALLOP="$GALLOP" scripts/gif_s1.sh
 # The maps of the onset over ice angle x eccentricity and against the wind's
 # yaw (gallop study on 2 MPI ranks, issue 15): results/onset_map.csv, .png
 say "onset maps (gallop study, scripts/onset_map.sh)"

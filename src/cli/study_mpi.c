@@ -142,6 +142,9 @@ static int rank0(const study_job *j, int nranks)
   printf("rank_0_bookkeeping = %.3f ms per case received (messages, rows written)\n",
          q.next > 0 ? 1e3 * book / q.next : 0.0);
   if (study_out_close(o, stdout)) status = 1;
+  /* the other ranks may be waiting for work that will not come: the file
+   * is closed, so end them all (each kills its own cases on SIGTERM) */
+  if (study_exec_interrupted()) MPI_Abort(MPI_COMM_WORLD, 1);
   return status;
 }
 
