@@ -23,11 +23,11 @@ int study_record(study_out *o, study_queue *q, const study_done *d)
 {
   if (d->exit_status == 2 && !q->stop) {
     q->stop = 1;
-    const char *m = strstr(d->row, ",failed,");
-    snprintf(q->stop_msg, sizeof q->stop_msg, "case %d failed with a usage error (%.400s): the study's options "
-             "are wrong for the command, so no more cases are started", d->c, m ? m + 8 : d->row);
-    char *nl = strrchr(q->stop_msg, '\n');
-    if (nl) *nl = 0;
+    /* the row ends "...,failed,MESSAGE,WALL\n": quote MESSAGE */
+    const char *m = strstr(d->row, ",failed,"), *end = strrchr(d->row, ',');
+    const int n = m && end > m + 8 ? (int)(end - m - 8) : 0;
+    snprintf(q->stop_msg, sizeof q->stop_msg, "case %d failed with a usage error (%.*s): the study's options "
+             "are wrong for the command, so no more cases are started", d->c, n > 400 ? 400 : n, m ? m + 8 : "");
   }
   return study_out_write(o, d);
 }
