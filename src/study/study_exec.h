@@ -7,8 +7,8 @@
  * A child process per case (rather than calling the command in-process)
  * makes every row the output of the very command a user would type, keeps
  * one case's crash, exit() or leaked memory out of the study, and lets a
- * case be killed at the study's time limit.  The cost (fork + exec + the
- * dynamic loader, about a millisecond) is measured in docs/study-format.md.
+ * case be killed at the study's time limit.  The cost (spawn, exec and the
+ * dynamic loader) is measured by bench/study.sh (docs/study-format.md).
  *
  * Polling, not blocking: the MPI driver's rank 0 serves other ranks between
  * polls while its own cases run.
