@@ -109,6 +109,11 @@ fail:
   return NULL;
 }
 
+void nk_set_max_setup_calls(newton_kinsol *nk, int max_setup_calls)
+{
+  KINSetMaxSetupCalls(nk->kmem, max_setup_calls);
+}
+
 void nk_free(newton_kinsol *nk)
 {
   if (!nk) return;

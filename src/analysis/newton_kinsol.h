@@ -31,6 +31,11 @@ typedef struct {
   char why[384];     /* on failure: KINSOL's flag name and message  */
 } nk_report;
 
+/* Modified Newton: the Jacobian refreshed every max_setup_calls iterations
+ * (1, the default, is full Newton; KINSOL also refreshes it when a step
+ * fails).  For systems whose Jacobian costs many residuals (shooting). */
+void nk_set_max_setup_calls(newton_kinsol *nk, int max_setup_calls);
+
 /* Solve G(u) = 0 from u (overwritten by KINSOL's last iterate).  Returns 0
  * if the scaled residual is below 10 ftol, 1 otherwise (see rep). */
 int nk_solve(newton_kinsol *nk, double *u, const double *uscale, const double *fscale, nk_report *rep);

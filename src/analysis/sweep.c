@@ -279,6 +279,8 @@ void sweep_reset(sweep_ctx *c) { c->have_state = 0; }
 
 stability_ctx *sweep_stability(sweep_ctx *c) { return c->sc; }
 
+const double *sweep_last_state(const sweep_ctx *c) { return c->y_end; }
+
 /* dq, qd: the least stable mode at the current equilibrium, or a geometric
  * shape if the eigenproblem fails. */
 static int seed(sweep_ctx *c, double W, char *err, size_t errlen)
@@ -315,23 +317,30 @@ static void window_measures(const monitor *mo, const sweep_options *o, sweep_poi
     if (k - N >= 0 && s->amp[j] > 0.0 && s->amp[k] > 0.0)
       pt->growth = log(s->amp[k] / s->amp[j]) / (s->tpk[k] - s->tpk[j]);
   }
+  sweep_orbit_size(mo->sy + i0, mo->sz + i0, i1 - i0 + 1, &pt->amplitude, &pt->amplitude_y,
+                   &pt->amplitude_z);
+}
+
+void sweep_orbit_size(const double *y, const double *z, long n, double *amp, double *amp_y,
+                      double *amp_z)
+{
   double ylo = INFINITY, yhi = -INFINITY, zlo = INFINITY, zhi = -INFINITY, d2 = 0.0;
-  for (long i = i0; i <= i1; i++) {
-    ylo = fmin(ylo, mo->sy[i]);
-    yhi = fmax(yhi, mo->sy[i]);
-    zlo = fmin(zlo, mo->sz[i]);
-    zhi = fmax(zhi, mo->sz[i]);
+  for (long i = 0; i < n; i++) {
+    ylo = fmin(ylo, y[i]);
+    yhi = fmax(yhi, y[i]);
+    zlo = fmin(zlo, z[i]);
+    zhi = fmax(zhi, z[i]);
   }
   /* the orbit's diameter: pairs, on at most ~600 points */
-  const long stride = (i1 - i0) / 600 + 1;
-  for (long i = i0; i <= i1; i += stride)
-    for (long j = i + stride; j <= i1; j += stride) {
-      const double dy = mo->sy[i] - mo->sy[j], dz = mo->sz[i] - mo->sz[j];
+  const long stride = (n - 1) / 600 + 1;
+  for (long i = 0; i < n; i += stride)
+    for (long j = i + stride; j < n; j += stride) {
+      const double dy = y[i] - y[j], dz = z[i] - z[j];
       d2 = fmax(d2, dy * dy + dz * dz);
     }
-  pt->amplitude = 0.5 * sqrt(d2);
-  pt->amplitude_y = 0.5 * (yhi - ylo);
-  pt->amplitude_z = 0.5 * (zhi - zlo);
+  *amp = 0.5 * sqrt(d2);
+  *amp_y = 0.5 * (yhi - ylo);
+  *amp_z = 0.5 * (zhi - zlo);
 }
 
 int sweep_speed(sweep_ctx *c, double W, int direction, sweep_point *pt, char *err, size_t errlen)

@@ -102,5 +102,15 @@ void sweep_reset(sweep_ctx *c);
 int sweep_speed(sweep_ctx *c, double W, int direction, sweep_point *pt, char *err, size_t errlen);
 /* The stability context (static state at the last W). */
 stability_ctx *sweep_stability(sweep_ctx *c);
+/* The state y = [q; v] (n) where the last sweep_speed stopped. */
+const double *sweep_last_state(const sweep_ctx *c);
+
+/* The amplitude measures of a sampled l/4 orbit (n samples of the y and z
+ * displacements from the static equilibrium): half the largest distance
+ * between two samples (the orbit's diameter, on at most ~600 of them), and
+ * half the peak-to-peak of y and of z.  The one definition behind
+ * amplitude_quarter, _y, _z of `gallop sweep` and `gallop orbit`. */
+void sweep_orbit_size(const double *y, const double *z, long n, double *amp, double *amp_y,
+                      double *amp_z);
 
 #endif

@@ -19,6 +19,8 @@ int cmd_onset(int argc, char **argv);
 int cmd_run(int argc, char **argv);
 int cmd_compare(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
+int cmd_orbit(int argc, char **argv);
+int cmd_branch(int argc, char **argv);
 
 /* Read a model or print the reader's message and return NULL. */
 gallop_model *cli_read_model(const char *path);

@@ -74,6 +74,18 @@ static const char usage[] =
   "      --cycles N --tol R    settled: amplitude change <= R over N cycles (5, 2e-3)\n"
   "      --rest-amplitude A    rest below A, m (1e-4); --seed-amplitude A (0.01 m)\n"
   "      --ice-angle DEG       override the model's ice angle\n"
+  "  orbit MODEL --wind W [options]\n"
+  "                          one periodic orbit by shooting (IDAS sensitivities,\n"
+  "                          KINSOL) and its Floquet multipliers\n"
+  "      --perturb MODE:AMP    start from a mode (least: the least stable) instead\n"
+  "                            of an IDA run settled by the sweep's detector\n"
+  "      --period-guess T      s; --out FILE one period (run's columns);\n"
+  "      --multipliers FILE    index,re,im,modulus\n"
+  "  branch MODEL --out FILE [options]\n"
+  "                          pseudo-arclength continuation of the orbits in W from\n"
+  "                          a Hopf point; folds, period doublings, torus points\n"
+  "      --wind-range A:B      stop outside; --from-hopf onset|restabilization|W\n"
+  "      --orbits FILE         the l/4 y-z orbit at every point\n"
   "  help                    this text\n"
   "\n"
   "Output: summaries as `name = value unit` lines on stdout; CSV files with one\n"
@@ -93,6 +105,8 @@ int main(int argc, char **argv)
   if (!strcmp(argv[1], "run")) return cmd_run(argc, argv);
   if (!strcmp(argv[1], "compare")) return cmd_compare(argc, argv);
   if (!strcmp(argv[1], "sweep")) return cmd_sweep(argc, argv);
+  if (!strcmp(argv[1], "orbit")) return cmd_orbit(argc, argv);
+  if (!strcmp(argv[1], "branch")) return cmd_branch(argc, argv);
   fprintf(stderr, "gallop: unknown command '%s' (gallop help lists them)\n", argv[1]);
   return 2;
 }

@@ -63,13 +63,22 @@ void dae_free(gallop_dae *d)
   free(d);
 }
 
+/* qd of the system from the DAE state: v on the translations, theta' on
+ * the rotations. */
+static void fill_qd(gallop_dae *d, const double *y, const double *yp)
+{
+  const gallop_system *s = d->sys;
+  const int nq = s->nq;
+  for (int i = 0; i < nq; i++) d->qd[i] = s->is_trans[i] ? 0.0 : (yp ? yp[i] : 0.0);
+  for (int k = 0; k < s->nt; k++) d->qd[s->tdof[k]] = y[nq + k];
+}
+
 int dae_jacobians(gallop_dae *d, const double *y, const double *yp, double W,
                   double *r, double *A, double *B)
 {
   gallop_system *s = d->sys;
   const int nq = s->nq;
-  for (int i = 0; i < nq; i++) d->qd[i] = s->is_trans[i] ? 0.0 : (yp ? yp[i] : 0.0);
-  for (int k = 0; k < s->nt; k++) d->qd[s->tdof[k]] = y[nq + k];
+  fill_qd(d, y, yp);
   const gallop_params p = { W, 1.0 };
   const int rc = system_forces(s, y, d->qd, p, d->r, (A || B) ? d->K : NULL, (A || B) ? d->C : NULL, NULL);
   if (rc) return rc;
@@ -108,6 +117,17 @@ int dae_jacobians(gallop_dae *d, const double *y, const double *yp, double W,
     }
   }
   return 0;
+}
+
+int dae_dW(gallop_dae *d, const double *y, const double *yp, double W, double *rW)
+{
+  gallop_system *s = d->sys;
+  const int nq = s->nq;
+  fill_qd(d, y, yp);
+  const gallop_params p = { W, 1.0 };
+  const int rc = system_forces(s, y, d->qd, p, d->r, NULL, NULL, rW);
+  if (!rc) memset(rW + nq, 0, (size_t)s->nt * sizeof *rW);
+  return rc;
 }
 
 int dae_residual(gallop_dae *d, const double *y, const double *yp, double W, double *r)

@@ -42,6 +42,9 @@ int dae_residual(gallop_dae *d, const double *y, const double *yp, double W, dou
 int dae_jacobians(gallop_dae *d, const double *y, const double *yp, double W,
                   double *r, double *A, double *B);
 
+/* dR/dW (n) at (y, yp): dF/dW on the force rows, 0 on the kinematic ones. */
+int dae_dW(gallop_dae *d, const double *y, const double *yp, double W, double *rW);
+
 /* J = dR/dy + cj dR/dyp (nnz values). */
 int dae_jacobian(gallop_dae *d, const double *y, const double *yp, double W, double cj, double *J);
 

@@ -1,0 +1,153 @@
+/*
+ * orbit_shoot.h -- periodic orbits of the equations of motion (the DAE of
+ * dae.h, massless rotations) by single shooting, with the monodromy matrix
+ * from IDAS forward sensitivities (issue 11; docs/orbits.md).
+ *
+ * Section state.  x (nd) holds the DIFFERENTIAL components of y = [q; v]
+ * (dae_variable_ids): the translations, the translational velocities and,
+ * when stiffness-proportional Rayleigh damping b K0 reaches them, the
+ * rotations (then first-order relaxations with rate ~ 1/b, multipliers
+ * ~ e^{-T/b}).  Algebraic rotations follow from x by consistency
+ * (IDACalcIC, IDA_YA_YDP_INIT).
+ *
+ * Flow map.  phi(x0, T; W) = x(T) from x(0) = x0.  Its derivatives:
+ *   M = d phi / d x0  (monodromy at a periodic orbit), nd sensitivities
+ *       s_j' with residual A s_j + B s_j' = 0 (A = dR/dy, B = dR/dy',
+ *       dae_jacobians), s_j(0) = e_j on the differential components, the
+ *       algebraic parts and s_j'(0) made consistent by IDACalcIC;
+ *   d phi / d T = x'(T);
+ *   d phi / d W, one more sensitivity with residual A s + B s' + dR/dW.
+ * Staggered corrector; the sensitivities are left out of the error test by
+ * default (IDASetSensErrCon off: a unit perturbation of one DOF excites the
+ * stiff axial and rotational modes, whose resolution would nearly triple
+ * the steps, while they decay within a period and hardly touch M); with
+ * sens_errcon their absolute tolerance is atol / scale_j.
+ *
+ * Shooting.  Unknowns u = (x0, T); equations
+ *   phi(x0, T) - x0 = 0,
+ *   g = <f_ref, x0 - x_ref>_S / |f_ref|_S = 0   (phase),
+ * x_ref the start guess, f_ref = x'(0) there, <,>_S the dot product in the
+ * scaled variables x_i / scale_i.  The phase condition keeps x0 on the
+ * hyperplane through x_ref normal to the flow (a Poincare section).
+ * Newton: KINSOL (newton_kinsol.h) on the dense bordered Jacobian
+ *   [ M - I   x'(T) ]
+ *   [ f_ref^T   0   ].
+ */
+#ifndef GALLOP_ORBIT_SHOOT_H
+#define GALLOP_ORBIT_SHOOT_H
+
+#include "sweep.h"
+
+typedef struct {
+  double rtol, atol;        /* IDAS tolerances, state and sensitivities (1e-9, 1e-11) */
+  double ftol;              /* Newton: scaled residual (1e-6: relative to the
+                               orbit's size in each kind of component)          */
+  int max_iters;            /* Newton iterations (30)                            */
+  int samples;              /* samples of one period for the measures (512)      */
+  double t_max;             /* settling start: time limit, s (3000, as sweep)    */
+  int sens_errcon;          /* 1: the sensitivities in IDAS's error test (0: the
+                               steps are the state's; see docs/orbits.md)       */
+} orbit_options;
+
+void orbit_options_default(orbit_options *o);
+
+typedef struct {
+  double integrate, sensitivities, linalg;   /* s: plain flows, sensitivity flows,
+                                                 dense linear algebra (Newton, dgeev) */
+  long flows, sens_flows;
+} orbit_timing;
+
+typedef struct {
+  sweep_ctx *sw;            /* the equilibrium (its stability context) and the
+                               settling runs                                    */
+  stability_ctx *sc;
+  gallop_system *s;
+  gallop_dae *d;
+  orbit_options o;
+  int n, nd;                /* DAE size, differential unknowns                  */
+  int *didx;                /* nd: index in y of each unknown                   */
+  double *id;               /* n: IDASetId                                      */
+  double *yalg;             /* n: the last consistent full state (the guess of
+                               the algebraic components at the next start)     */
+  double *scale;            /* nd: the size of each unknown's kind (m, m/s, rad) */
+  double W;                 /* wind speed of the equilibrium in sc              */
+  orbit_timing tm;
+  /* scratch for the sensitivity residual */
+  double *A, *B, *FW;
+} orbit_ctx;
+
+/* The still-air equilibrium and damping fit of m (not owned), through
+ * sweep_create with its default options.  NULL with the reason in err. */
+orbit_ctx *orbit_create(gallop_model *m, const orbit_options *o, char *err, size_t errlen);
+void orbit_free(orbit_ctx *c);
+
+/* Continue the static equilibrium to W (needed for the starts and the
+ * measures, which are taken from it).  0, or nonzero with err. */
+int orbit_move_to(orbit_ctx *c, double W, char *err, size_t errlen);
+
+/* The section state of a full state y (n) into x (nd), and back: y from x
+ * with the algebraic components of the last consistent state. */
+void orbit_section(const orbit_ctx *c, const double *y, double *x);
+
+/*
+ * The flow map from x0 over T at W: xT (nd) = phi, fT (nd, may be NULL) =
+ * x'(T), f0 (nd, may be NULL) = x'(0).  M (nd x nd column-major, may be
+ * NULL) = d phi / d x0; xW (nd, may be NULL) = d phi / d W (needs M).
+ * 0, or nonzero with the solver, the time and the reason in err.
+ */
+int orbit_flow(orbit_ctx *c, const double *x0, double T, double W, double *xT, double *fT,
+               double *f0, double *M, double *xW, char *err, size_t errlen);
+
+/* The kinds' sizes of the unknowns (scale) from a sampled stretch of motion
+ * around the equilibrium: the largest deviation of each kind over y
+ * (nsamp states of n entries), floored at 1e-9 of the largest. */
+void orbit_set_scales(orbit_ctx *c, const double *ys, int nsamp);
+
+/* A full CSC pattern of size N (the dense bordered systems, solved by
+ * newton_kinsol's KLU): 0, or 1 out of memory. */
+int orbit_dense_pattern(int N, sunindextype **colptr, sunindextype **rowind);
+
+typedef struct {
+  double W, T;
+  double *x;                /* nd, malloc'd                                     */
+  double *M;                /* nd x nd: the monodromy at the solution            */
+  int newton_iters;
+  double residual;          /* max scaled |phi - x0|, phase                     */
+  char why[512];            /* on failure                                       */
+} orbit_solution;
+
+void orbit_solution_free(orbit_solution *s);
+
+/* Newton from (x, T) at W (equilibrium already at W: orbit_move_to).  sol
+ * receives the orbit and its monodromy.  0 on convergence, 1 otherwise (the
+ * last iterate kept, why says what failed). */
+int orbit_solve(orbit_ctx *c, double W, const double *x, double T, orbit_solution *sol);
+
+/* Start guesses at W (after orbit_move_to):
+ * settle: integrate from the least stable mode (sweep_speed) until the
+ *   sweep's cycle detector calls the motion periodic (or t_max); the last
+ *   state and the mean period.  state receives the sweep's verdict.
+ * mode: the equilibrium plus the real motion of the named mode (NULL: least
+ *   stable) scaled to amp, period 2 pi / omega.
+ * x (nd) and *T receive the guess; 0, or nonzero with err. */
+int orbit_start_settle(orbit_ctx *c, double W, double *x, double *T,
+                       sweep_state *state, char *err, size_t errlen);
+int orbit_start_mode(orbit_ctx *c, double W, const char *mode, double amp, double *x, double *T,
+                     char *mode_name, size_t namelen, char *err, size_t errlen);
+
+/* Measures of one period from x at W, integrated with the IDA driver
+ * (dyn_run) at c->o.samples rows: the amplitudes of `gallop sweep`
+ * (sweep_orbit_size) at l/4, the same diameter measure at midspan, and the
+ * extreme element tensions over the period.  row (may be NULL) is called at
+ * every sample with `gallop run`'s history columns. */
+typedef struct {
+  double amplitude_quarter, amplitude_quarter_y, amplitude_quarter_z, amplitude_mid;
+  double max_tension, min_tension;   /* N */
+} orbit_measures;
+
+typedef int (*orbit_row_fn)(void *ctx, double t, const double h[5]);
+
+int orbit_measure(orbit_ctx *c, const double *x, double T, double W, orbit_measures *m,
+                  orbit_row_fn row, void *ctx, char *err, size_t errlen);
+
+#endif

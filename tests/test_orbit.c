@@ -1,0 +1,222 @@
+/*
+ * test_orbit.c -- periodic orbits by shooting (issue 11): the monodromy
+ * matrix from IDAS sensitivities against central differences of the flow
+ * map, the trivial Floquet multiplier of a converged orbit, and the orbit
+ * integrated again by the IDA driver of `gallop run` for 20 periods.
+ *
+ * Model: den_hartog_taut.cfg on 8 elements (so that a sensitivity flow
+ * takes about a second) with the fast variant of test_sweep.c (5 % damping
+ * ratio, D = 0.3 m: onset unchanged, growth and decay 10 times faster, so
+ * the orbit is strongly attracting and the shooting Jacobian well
+ * conditioned a few per cent above onset).
+ */
+#include <criterion/criterion.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "analysis/floquet.h"
+#include "analysis/onset.h"
+#include "analysis/orbit_shoot.h"
+#include "test_orbit_util.h"
+#include "test_util.h"
+
+gallop_model *orbit_test_model(int elements, double ratio, double diameter)
+{
+  const char *src = "models/verification/den_hartog_taut.cfg";
+  FILE *in = fopen(src, "r");
+  cr_assert_not_null(in, "cannot read %s", src);
+  char path[256], cwd[1024];
+  cr_assert_not_null(getcwd(cwd, sizeof cwd));
+  snprintf(path, sizeof path, "/tmp/gallop_test_orbit_%ld_%d.cfg", (long)getpid(), elements);
+  FILE *out = fopen(path, "w");
+  cr_assert_not_null(out, "cannot write %s", path);
+  char line[1024];
+  int hits = 0;
+  while (fgets(line, sizeof line, in)) {
+    if (strstr(line, "diameter = 0.03;")) { fprintf(out, "  diameter = %.17g;\n", diameter); hits++; }
+    else if (strstr(line, "ratio = 0.005;")) { fprintf(out, "  ratio = %.17g;\n", ratio); hits++; }
+    else if (strstr(line, "elements           = 16;")) { fprintf(out, "  elements = %d;\n", elements); hits++; }
+    else if (strstr(line, "elements = 8;")) { fprintf(out, "  elements = %d;\n", elements / 2); hits++; }
+    else if (strstr(line, "table    = \"../aero/den_hartog.csv\";")) {
+      fprintf(out, "  table = \"%s/models/aero/den_hartog.csv\";\n", cwd);
+      hits++;
+    } else
+      fputs(line, out);
+  }
+  fclose(in);
+  fclose(out);
+  cr_assert(hits == 5, "den_hartog_taut.cfg changed: edit orbit_test_model()");
+  gallop_model *m = tu_read(path);
+  remove(path);
+  return m;
+}
+
+double orbit_test_onset(gallop_model *m, double *freq_hz)
+{
+  char err[1024];
+  stability_ctx *c = stability_create(m, err, sizeof err);
+  cr_assert_not_null(c, "%s", err);
+  onset_options o;
+  onset_options_default(&o);
+  o.A = 8.0;
+  o.B = 14.0;
+  o.step = 0.5;
+  o.tol = 1e-5;
+  onset_result res;
+  cr_assert_eq(onset_find(c, &o, &res), 0, "%s", c->err);
+  double W = NAN;
+  for (int k = 0; k < res.ncross; k++)
+    if (res.cross[k].onset) { W = res.cross[k].W; *freq_hz = res.cross[k].freq_hz; break; }
+  onset_result_free(&res);
+  stability_free(c);
+  cr_assert(!isnan(W), "no linear onset in 8..14 m/s");
+  return W;
+}
+
+/* M from the sensitivities against (phi(x + h e_j) - phi(x - h e_j)) / 2h,
+ * and d phi / dW against the same in W, at a point that is not on an orbit
+ * (the flow map's derivative is checked, not a property of orbits). */
+Test(orbit, monodromy_against_central_differences, .timeout = 120)
+{
+  gallop_model *m = orbit_test_model(8, 0.05, 0.3);
+  orbit_options o;
+  orbit_options_default(&o);
+  o.rtol = 1e-10;
+  o.atol = 1e-12;
+  char err[1024];
+  orbit_ctx *c = orbit_create(m, &o, err, sizeof err);
+  cr_assert_not_null(c, "%s", err);
+  const double W = 11.5;
+  const int nd = c->nd;
+  double *x = malloc(nd * sizeof *x), *xp = malloc(nd * sizeof *xp), *xm = malloc(nd * sizeof *xm);
+  double *fa = malloc(nd * sizeof *fa), *fb = malloc(nd * sizeof *fb), *M = malloc((size_t)nd * nd * sizeof *M);
+  double *xW = malloc(nd * sizeof *xW), *xT = malloc(nd * sizeof *xT), T;
+  char name[64];
+  cr_assert_eq(orbit_start_mode(c, W, NULL, 0.1, x, &T, name, sizeof name, err, sizeof err), 0, "%s", err);
+  cr_assert_eq(orbit_flow(c, x, T, W, xT, NULL, NULL, M, xW, err, sizeof err), 0, "%s", err);
+  /* The scaled matrix (entry (i, j) times scale_j / scale_i: the kinds made
+   * comparable) is compared entry by entry, relative to its largest entry:
+   * the rotations relax within a period (multipliers ~ e^{-T/b}), so their
+   * columns are small and a column-relative test would measure the noise of
+   * the differences.  h = 1e-2 of each kind's size keeps that noise (rtol /
+   * h) and the truncation error (h^2) well below 1e-5. */
+  double Mmax = 0.0;
+  for (int j = 0; j < nd; j++)
+    for (int i = 0; i < nd; i++) Mmax = fmax(Mmax, fabs(M[(size_t)j * nd + i] * c->scale[j] / c->scale[i]));
+  double worst = 0.0;
+  int checked = 0;
+  for (int j = 0; j < nd; j += 3) {   /* translations, rotations, velocities */
+    const double h = 1e-2 * c->scale[j];
+    memcpy(xp, x, nd * sizeof *x);
+    memcpy(xm, x, nd * sizeof *x);
+    xp[j] += h;
+    xm[j] -= h;
+    cr_assert_eq(orbit_flow(c, xp, T, W, fa, NULL, NULL, NULL, NULL, err, sizeof err), 0, "%s", err);
+    cr_assert_eq(orbit_flow(c, xm, T, W, fb, NULL, NULL, NULL, NULL, err, sizeof err), 0, "%s", err);
+    for (int i = 0; i < nd; i++) {
+      const double fd = (fa[i] - fb[i]) / (2 * h) * c->scale[j] / c->scale[i];
+      const double an = M[(size_t)j * nd + i] * c->scale[j] / c->scale[i];
+      worst = fmax(worst, fabs(fd - an) / Mmax);
+    }
+    checked++;
+  }
+  cr_log_info("monodromy: %d of %d columns, largest scaled entry %.4g, worst difference %.3g of it", checked, nd,
+              Mmax, worst);
+  cr_assert(worst < 1e-5, "monodromy against central differences: %.3g", worst);
+  /* the parameter sensitivity */
+  const double hW = 1e-3;
+  cr_assert_eq(orbit_flow(c, x, T, W + hW, fa, NULL, NULL, NULL, NULL, err, sizeof err), 0, "%s", err);
+  cr_assert_eq(orbit_flow(c, x, T, W - hW, fb, NULL, NULL, NULL, NULL, err, sizeof err), 0, "%s", err);
+  double big = 0.0, diff = 0.0;
+  for (int i = 0; i < nd; i++) {
+    const double fd = (fa[i] - fb[i]) / (2 * hW) / c->scale[i];
+    big = fmax(big, fabs(fd));
+    diff = fmax(diff, fabs(fd - xW[i] / c->scale[i]));
+  }
+  cr_log_info("d phi / dW: relative difference %.3g", diff / big);
+  cr_assert(diff / big < 1e-5, "d phi / dW against central differences: %.3g", diff / big);
+  free(x); free(xp); free(xm); free(fa); free(fb); free(M); free(xW); free(xT);
+  orbit_free(c);
+  model_free(m);
+}
+
+typedef struct {
+  const orbit_ctx *c;
+  double *y;
+} last_state;
+
+static int keep_last(void *ctx, double t, const double *y)
+{
+  (void)t;
+  last_state *ls = ctx;
+  memcpy(ls->y, y, ls->c->n * sizeof *y);
+  return 0;
+}
+
+/* A stable orbit 10 % above onset, started from a settled IDA run: converged, the trivial multiplier within
+ * 1e-6 of 1, every other one inside the unit circle, and 20 periods of
+ * `gallop run`'s integrator (dyn_run, IDA) from its state come back to it. */
+Test(orbit, converged_orbit_trivial_multiplier_and_twenty_periods, .timeout = 180)
+{
+  gallop_model *m = orbit_test_model(8, 0.05, 0.3);
+  double f;
+  const double Wcr = orbit_test_onset(m, &f);
+  orbit_options o;
+  orbit_options_default(&o);
+  o.rtol = 1e-10;
+  o.atol = 1e-12;
+  o.ftol = 1e-7;
+  char err[1024];
+  orbit_ctx *c = orbit_create(m, &o, err, sizeof err);
+  cr_assert_not_null(c, "%s", err);
+  const double W = 1.1 * Wcr;
+  const int nd = c->nd;
+  double *x = malloc(nd * sizeof *x), T;
+  sweep_state st;
+  cr_assert_eq(orbit_start_settle(c, W, x, &T, &st, err, sizeof err), 0, "%s", err);
+  orbit_solution sol;
+  cr_assert_eq(orbit_solve(c, W, x, T, &sol), 0, "%s", sol.why);
+  floquet_result fl;
+  cr_assert_eq(floquet_compute(nd, sol.M, &fl, err, sizeof err), 0, "%s", err);
+  orbit_measures om;
+  cr_assert_eq(orbit_measure(c, sol.x, sol.T, W, &om, NULL, NULL, err, sizeof err), 0, "%s", err);
+  cr_log_info("W = %.4f: T = %.6f s (mode %.6f s), A = %.5f m, %d iterations, residual %.2e, trivial %.2e, "
+              "max other %.6f", W, sol.T, 1.0 / f, om.amplitude_quarter, sol.newton_iters, sol.residual,
+              fl.trivial_distance, fl.max_modulus);
+  cr_assert(om.amplitude_quarter > 0.02, "the orbit is the equilibrium (A = %g m)", om.amplitude_quarter);
+  cr_assert(fl.trivial_distance < 1e-6, "trivial multiplier %g from 1", fl.trivial_distance);
+  cr_assert(fl.stable, "supercritical orbit found unstable (max multiplier %g)", fl.max_modulus);
+
+  /* 20 periods with the driver of `gallop run` */
+  double *y = malloc(c->n * sizeof *y), *qd = calloc(c->s->nq, sizeof *qd), *yend = malloc(c->n * sizeof *y);
+  memcpy(y, c->yalg, c->n * sizeof *y);
+  for (int k = 0; k < nd; k++) y[c->didx[k]] = sol.x[k];
+  for (int k = 0; k < c->s->nt; k++) qd[c->s->tdof[k]] = y[c->s->nq + k];
+  dyn_problem p;
+  cr_assert_eq(dyn_problem_init(&p, c->s, W, 0.0, y, NULL, qd, err, sizeof err), 0, "%s", err);
+  dyn_options dopt;
+  dyn_options_default(&dopt);
+  dopt.rtol = 1e-10;
+  dopt.atol = 1e-12;
+  dopt.duration = 20.0 * sol.T;
+  dopt.output_step = sol.T;
+  last_state ls = { c, yend };
+  dyn_result res;
+  cr_assert_eq(dyn_run(&dyn_ida, &p, &dopt, keep_last, &ls, &res), 0, "%s", res.message);
+  double dev = 0.0;
+  for (int k = 0; k < c->s->nt; k++) {
+    const int i = c->s->tdof[k];
+    dev = fmax(dev, fabs(yend[i] - y[i]));
+  }
+  cr_log_info("after 20 periods: largest translation change %.3g m (amplitude %.4f m)", dev, om.amplitude_quarter);
+  cr_assert(dev < 1e-6 * om.amplitude_quarter, "20 periods moved the state by %g m", dev);
+  dyn_problem_free(&p);
+  free(y); free(qd); free(yend); free(x);
+  floquet_free(&fl);
+  orbit_solution_free(&sol);
+  orbit_free(c);
+  model_free(m);
+}

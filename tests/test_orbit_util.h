@@ -1,0 +1,16 @@
+/*
+ * test_orbit_util.h -- the small Den Hartog model the orbit tests share.
+ */
+#ifndef GALLOP_TEST_ORBIT_UTIL_H
+#define GALLOP_TEST_ORBIT_UTIL_H
+
+#include "model/model.h"
+
+/* den_hartog_taut.cfg with elements beam elements (aero elements
+ * elements / 2), the damping ratio and the diameter replaced. */
+gallop_model *orbit_test_model(int elements, double ratio, double diameter);
+
+/* The linear onset speed (tolerance 1e-5 m/s) and its mode's frequency. */
+double orbit_test_onset(gallop_model *m, double *freq_hz);
+
+#endif
