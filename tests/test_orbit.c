@@ -220,3 +220,77 @@ Test(orbit, converged_orbit_trivial_multiplier_and_twenty_periods, .timeout = 18
   orbit_free(c);
   model_free(m);
 }
+
+/* ---- the branch from the Hopf point ---------------------------------------- */
+
+#include "analysis/orbit_branch.h"
+
+typedef struct {
+  int n;
+  double W[64], A[64], T[64];
+  int stable[64];
+  const char *bif[64];
+} branch_log;
+
+static int log_point(void *ctx, const branch_point *p)
+{
+  branch_log *l = ctx;
+  if (l->n < 64) {
+    l->W[l->n] = p->W;
+    l->A[l->n] = p->m.amplitude_quarter;
+    l->T[l->n] = p->T;
+    l->stable[l->n] = p->stable;
+    l->bif[l->n] = p->bifurcation;
+    l->n++;
+  }
+  return 0;
+}
+
+/* Den Hartog, supercritical: the branch leaves the onset of `gallop onset`
+ * (the linear analysis) with A^2 linear in W - W_cr, the square-root law
+ * (fitted exponent 0.5 +- 0.02), and the period of the critical mode. */
+Test(orbit, den_hartog_branch_from_the_hopf_point, .timeout = 240)
+{
+  gallop_model *m = orbit_test_model(8, 0.05, 0.3);
+  double f;
+  const double Wcr = orbit_test_onset(m, &f);
+  orbit_options o;
+  orbit_options_default(&o);
+  char err[1024];
+  orbit_ctx *c = orbit_create(m, &o, err, sizeof err);
+  cr_assert_not_null(c, "%s", err);
+  branch_options bo;
+  branch_options_default(&bo);
+  bo.A = 8.0;
+  bo.B = 14.0;
+  bo.step.max_points = 6;     /* the Hopf point and 5 orbits, A up to ~0.05 m */
+  branch_log l;
+  memset(&l, 0, sizeof l);
+  branch_result res;
+  cr_assert_eq(branch_run(c, Wcr, &bo, log_point, NULL, &l, &res), 0, "%s", res.message);
+  cr_assert(l.n >= 6, "%d points", l.n);
+  cr_assert_str_eq(l.bif[0], "hopf");
+  /* A^2 = k (W - W0) through the orbits: W0 is the onset, A -> 0 there */
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, lx = 0, ly = 0, lxx = 0, lxy = 0;
+  const int np = l.n - 1;
+  for (int k = 1; k < l.n; k++) {
+    cr_log_info("W = %.6f: A = %.6f m, T = %.7f s, %s", l.W[k], l.A[k], l.T[k], l.stable[k] ? "stable" : "unstable");
+    cr_assert(l.stable[k], "supercritical branch point %d unstable", k);
+    const double a2 = l.A[k] * l.A[k];
+    sx += a2; sy += l.W[k]; sxx += a2 * a2; sxy += a2 * l.W[k];
+    const double X = log(l.W[k] - Wcr), Y = log(l.A[k]);
+    lx += X; ly += Y; lxx += X * X; lxy += X * Y;
+  }
+  const double slope = (np * sxy - sx * sy) / (np * sxx - sx * sx), W0 = (sy - slope * sx) / np;
+  const double beta = (np * lxy - lx * ly) / (np * lxx - lx * lx);
+  /* the period at amplitude 0: T linear in A^2 through the first two orbits */
+  const double a1 = l.A[1] * l.A[1], a2 = l.A[2] * l.A[2];
+  const double T0 = l.T[1] - (l.T[2] - l.T[1]) / (a2 - a1) * a1;
+  cr_log_info("W_cr = %.6f (onset), W0 = %.6f (branch, A^2 -> 0), exponent %.4f, T0 = %.7f s, 1/f = %.7f s",
+              Wcr, W0, beta, T0, 1.0 / f);
+  cr_assert(fabs(W0 - Wcr) < 1e-3, "branch starts at %.6f m/s, onset %.6f m/s", W0, Wcr);
+  cr_assert(fabs(beta - 0.5) < 0.02, "amplitude exponent %.4f", beta);
+  cr_assert(fabs(T0 * f - 1.0) < 1e-3, "period at A -> 0: %.7f s, critical mode %.7f s", T0, 1.0 / f);
+  orbit_free(c);
+  model_free(m);
+}

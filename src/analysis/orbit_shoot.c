@@ -294,29 +294,37 @@ fail:
   return status;
 }
 
-/* ---- Newton on (x0, T) ------------------------------------------------------ */
+/* ---- Newton on (x0, T) or (x0, T, W) --------------------------------------- */
 
 typedef struct {
   orbit_ctx *c;
-  double W;
+  double W;                 /* fixed W (arc NULL)                               */
+  const orbit_arclength *arc;
   const double *xref;
   double *w;                /* nd: phase weights f_ref / scale^2 / |f_ref / scale| */
-  double *xT, *fT, *M;
+  double *xT, *fT, *M, *xW;
   char err[512];
 } shoot_data;
+
+static double shoot_W(const shoot_data *sd, const double *u) { return sd->arc ? u[sd->c->nd + 1] : sd->W; }
 
 static int shoot_G(const double *u, double *f, void *user)
 {
   shoot_data *sd = user;
   orbit_ctx *c = sd->c;
   const int nd = c->nd;
-  if (orbit_flow(c, u, u[nd], sd->W, sd->xT, NULL, NULL, NULL, NULL, sd->err, sizeof sd->err)) return 1;
+  if (orbit_flow(c, u, u[nd], shoot_W(sd, u), sd->xT, NULL, NULL, NULL, NULL, sd->err, sizeof sd->err)) return 1;
   double g = 0.0;
   for (int k = 0; k < nd; k++) {
     f[k] = sd->xT[k] - u[k];
     g += sd->w[k] * (u[k] - sd->xref[k]);
   }
   f[nd] = g;
+  if (sd->arc) {
+    double h = 0.0;
+    for (int k = 0; k < nd + 2; k++) h += sd->arc->tau[k] * sd->arc->D[k] * (u[k] - sd->arc->upred[k]);
+    f[nd + 1] = h;
+  }
   return 0;
 }
 
@@ -324,14 +332,20 @@ static int shoot_J(const double *u, double *J, void *user)
 {
   shoot_data *sd = user;
   orbit_ctx *c = sd->c;
-  const int nd = c->nd, N = nd + 1;
-  if (orbit_flow(c, u, u[nd], sd->W, sd->xT, sd->fT, NULL, sd->M, NULL, sd->err, sizeof sd->err)) return 1;
+  const int nd = c->nd, N = nd + (sd->arc ? 2 : 1);
+  if (orbit_flow(c, u, u[nd], shoot_W(sd, u), sd->xT, sd->fT, NULL, sd->M, sd->arc ? sd->xW : NULL, sd->err,
+                 sizeof sd->err))
+    return 1;
+  memset(J, 0, (size_t)N * N * sizeof *J);
   for (int j = 0; j < nd; j++) {
     for (int i = 0; i < nd; i++) J[(size_t)j * N + i] = sd->M[(size_t)j * nd + i] - (i == j);
     J[(size_t)j * N + nd] = sd->w[j];
   }
   for (int i = 0; i < nd; i++) J[(size_t)nd * N + i] = sd->fT[i];
-  J[(size_t)nd * N + nd] = 0.0;
+  if (sd->arc) {
+    for (int i = 0; i < nd; i++) J[(size_t)(nd + 1) * N + i] = sd->xW[i];
+    for (int j = 0; j < nd + 2; j++) J[(size_t)j * N + nd + 1] = sd->arc->tau[j] * sd->arc->D[j];
+  }
   return 0;
 }
 
@@ -355,22 +369,29 @@ int orbit_dense_pattern(int N, sunindextype **colptr, sunindextype **rowind)
 
 int orbit_solve(orbit_ctx *c, double W, const double *x, double T, orbit_solution *sol)
 {
-  const int nd = c->nd, N = nd + 1;
+  return orbit_solve_arc(c, W, x, T, NULL, sol);
+}
+
+int orbit_solve_arc(orbit_ctx *c, double W, const double *x, double T, const orbit_arclength *arc,
+                    orbit_solution *sol)
+{
+  const int nd = c->nd, N = nd + (arc ? 2 : 1);
   memset(sol, 0, sizeof *sol);
   sol->W = W;
   sol->x = malloc((size_t)nd * sizeof *sol->x);
   sol->M = malloc((size_t)nd * nd * sizeof *sol->M);
-  shoot_data sd = { c, W, NULL, NULL, NULL, NULL, NULL, "" };
+  shoot_data sd = { c, W, arc, NULL, NULL, NULL, NULL, NULL, NULL, "" };
   double *u = malloc((size_t)N * sizeof *u), *us = malloc((size_t)N * sizeof *us);
   double *fs = malloc((size_t)N * sizeof *fs), *xref = malloc((size_t)nd * sizeof *xref);
   sd.w = malloc((size_t)nd * sizeof *sd.w);
   sd.xT = malloc((size_t)nd * sizeof *sd.xT);
   sd.fT = malloc((size_t)nd * sizeof *sd.fT);
+  sd.xW = malloc((size_t)nd * sizeof *sd.xW);
   sd.M = sol->M;
   sunindextype *colptr = NULL, *rowind = NULL;
   newton_kinsol *nk = NULL;
   int status = 1;
-  if (!sol->x || !sol->M || !u || !us || !fs || !xref || !sd.w || !sd.xT || !sd.fT ||
+  if (!sol->x || !sol->M || !u || !us || !fs || !xref || !sd.w || !sd.xT || !sd.fT || !sd.xW ||
       orbit_dense_pattern(N, &colptr, &rowind)) {
     snprintf(sol->why, sizeof sol->why, "orbit: out of memory");
     goto done;
@@ -396,6 +417,11 @@ int orbit_solve(orbit_ctx *c, double W, const double *x, double T, orbit_solutio
   for (int k = 0; k < nd; k++) us[k] = fs[k] = 1.0 / c->scale[k];
   us[nd] = 1.0 / T;
   fs[nd] = 1.0;
+  if (arc) {
+    u[nd + 1] = W;
+    us[nd + 1] = arc->D[nd + 1];
+    fs[nd + 1] = 1.0;
+  }
   char err[256];
   nk = nk_create(N, (sunindextype)N * N, colptr, rowind, shoot_G, shoot_J, &sd, c->o.max_iters, c->o.ftol,
                  err, sizeof err);
@@ -408,33 +434,36 @@ int orbit_solve(orbit_ctx *c, double W, const double *x, double T, orbit_solutio
   c->tm.linalg += dyn_clock() - t0 - (c->tm.integrate + c->tm.sensitivities - f0);
   memcpy(sol->x, u, (size_t)nd * sizeof *u);
   sol->T = u[nd];
+  if (arc) sol->W = u[nd + 1];
   sol->newton_iters = (int)rep.iters;
   sol->residual = rep.fnorm;
   if (rc) {
-    snprintf(sol->why, sizeof sol->why, "KINSOL (shooting, W = %g m/s): %s%s%s", W, rep.why,
+    snprintf(sol->why, sizeof sol->why, "KINSOL (shooting, W = %g m/s): %s%s%s", sol->W, rep.why,
              sd.err[0] ? "; last flow: " : "", sd.err);
     goto done;
   }
   /* the static equilibrium also solves the shooting equations (for any T) */
-  double dev = 0.0, dev0 = 0.0;
-  for (int k = 0; k < nd; k++) {
-    const int i = c->didx[k];
-    if (i >= c->s->nq || !c->s->is_trans[i]) continue;
-    dev = fmax(dev, fabs(sol->x[k] - c->sc->q[i]));
-    dev0 = fmax(dev0, fabs(x[k] - c->sc->q[i]));
-  }
-  if (dev < 1e-3 * dev0) {
-    snprintf(sol->why, sizeof sol->why, "Newton (W = %g m/s) converged to the static equilibrium (largest translation "
-             "from it %.3g m, %.3g m at the start): start nearer the orbit", W, dev, dev0);
-    goto done;
+  if (!arc) {
+    double dev = 0.0, dev0 = 0.0;
+    for (int k = 0; k < nd; k++) {
+      const int i = c->didx[k];
+      if (i >= c->s->nq || !c->s->is_trans[i]) continue;
+      dev = fmax(dev, fabs(sol->x[k] - c->sc->q[i]));
+      dev0 = fmax(dev0, fabs(x[k] - c->sc->q[i]));
+    }
+    if (dev < 1e-3 * dev0) {
+      snprintf(sol->why, sizeof sol->why, "Newton (W = %g m/s) converged to the static equilibrium (largest "
+               "translation from it %.3g m, %.3g m at the start): start nearer the orbit", W, dev, dev0);
+      goto done;
+    }
   }
   /* the monodromy at the solution */
-  if (orbit_flow(c, sol->x, sol->T, W, sd.xT, NULL, NULL, sol->M, NULL, sol->why, sizeof sol->why)) goto done;
+  if (orbit_flow(c, sol->x, sol->T, sol->W, sd.xT, NULL, NULL, sol->M, NULL, sol->why, sizeof sol->why)) goto done;
   status = 0;
 done:
   nk_free(nk);
   free(colptr); free(rowind);
-  free(u); free(us); free(fs); free(xref); free(sd.w); free(sd.xT); free(sd.fT);
+  free(u); free(us); free(fs); free(xref); free(sd.w); free(sd.xT); free(sd.fT); free(sd.xW);
   return status;
 }
 

@@ -123,6 +123,19 @@ void orbit_solution_free(orbit_solution *s);
  * last iterate kept, why says what failed). */
 int orbit_solve(orbit_ctx *c, double W, const double *x, double T, orbit_solution *sol);
 
+/* The pseudo-arclength variant (the branch's corrector): unknowns
+ * u = (x0, T, W) (nd + 2) and the extra equation
+ *   sum_k tau_k D_k (u_k - upred_k) = 0,
+ * tau a unit tangent in the scaled variables D u.  (x, T, W) is the start;
+ * sol->W the W found.  The equilibrium test of orbit_solve is left out (the
+ * constraint keeps the corrector off the equilibrium). */
+typedef struct {
+  const double *tau, *D, *upred;   /* nd + 2 each */
+} orbit_arclength;
+
+int orbit_solve_arc(orbit_ctx *c, double W, const double *x, double T, const orbit_arclength *arc,
+                    orbit_solution *sol);
+
 /* Start guesses at W (after orbit_move_to):
  * settle: integrate from the least stable mode (sweep_speed) until the
  *   sweep's cycle detector calls the motion periodic (or t_max); the last

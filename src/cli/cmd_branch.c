@@ -1,14 +1,200 @@
 /*
- * cmd_branch.c -- `gallop branch`: continuation of periodic orbits in W
- * (orbit_branch.h).
+ * cmd_branch.c -- `gallop branch MODEL --out FILE [--wind-range A:B]
+ * [--from-hopf onset|restabilization|W] [--orbits FILE] [options]`: the
+ * branch of periodic galloping orbits in W from a Hopf point, by
+ * pseudo-arclength continuation of the shooting equations, with Floquet
+ * multipliers and the special points they show (orbit_branch.h).
+ *
+ *   CSV    wind_speed,period,amplitude_quarter,amplitude_quarter_y,
+ *          amplitude_quarter_z,amplitude_mid,max_tension,min_tension,stable,
+ *          max_multiplier,bifurcation,newton_iterations -- one row per
+ *          point, the Hopf point first (amplitude 0), flushed as written.
+ *   --orbits FILE  point,wind_speed,t,y_quarter,z_quarter: the l/4 orbit of
+ *          every point.
+ *   stdout `name = value unit` lines: each special point (hopf, fold,
+ *          period-doubling, torus, end) with W and amplitude, `points`.
+ *   stderr one progress line per point when stderr is a terminal.
  */
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
+#include "../analysis/onset.h"
+#include "../analysis/orbit_branch.h"
 #include "cli.h"
+
+static const char branch_usage[] =
+  "usage: gallop branch MODEL --out FILE [--wind-range A:B] [--from-hopf onset|restabilization|W]\n"
+  "                     [--orbits FILE] [--eps A] [--step DS] [--max-step DS] [--max-points N]\n"
+  "                     [--bisections N] [--rtol R] [--atol A] [--ftol F] [--ice-angle DEG]\n";
+
+typedef struct {
+  const char *model, *out, *orbits, *from;
+  double A, B, ice_angle;
+  branch_options b;
+  orbit_options o;
+} branch_args;
+
+/* 0, or 2 after a usage message. */
+static int branch_parse(int argc, char **argv, branch_args *a)
+{
+  memset(a, 0, sizeof *a);
+  a->from = "onset";
+  a->A = 0.0;
+  a->B = 30.0;
+  a->ice_angle = NAN;
+  branch_options_default(&a->b);
+  orbit_options_default(&a->o);
+  const char *range = NULL;
+  for (int i = 2; i < argc; i++) {
+    const char *val = i + 1 < argc ? argv[i + 1] : NULL;
+    if (!strcmp(argv[i], "--out") && val) { a->out = val; i++; }
+    else if (!strcmp(argv[i], "--orbits") && val) { a->orbits = val; i++; }
+    else if (!strcmp(argv[i], "--from-hopf") && val) { a->from = val; i++; }
+    else if (!strcmp(argv[i], "--wind-range") && val) { range = val; i++; }
+    else if (!strcmp(argv[i], "--eps")) { a->b.eps = cli_double("--eps", val); i++; }
+    else if (!strcmp(argv[i], "--step")) { a->b.step.step = cli_double("--step", val); i++; }
+    else if (!strcmp(argv[i], "--max-step")) { a->b.ds_max = cli_double("--max-step", val); i++; }
+    else if (!strcmp(argv[i], "--max-points")) { a->b.step.max_points = cli_int("--max-points", val); i++; }
+    else if (!strcmp(argv[i], "--bisections")) { a->b.bisections = cli_int("--bisections", val); i++; }
+    else if (!strcmp(argv[i], "--rtol")) { a->o.rtol = cli_double("--rtol", val); i++; }
+    else if (!strcmp(argv[i], "--atol")) { a->o.atol = cli_double("--atol", val); i++; }
+    else if (!strcmp(argv[i], "--ftol")) { a->o.ftol = cli_double("--ftol", val); i++; }
+    else if (!strcmp(argv[i], "--ice-angle")) { a->ice_angle = cli_double("--ice-angle", val); i++; }
+    else if (argv[i][0] == '-') { fprintf(stderr, "gallop branch: unknown option '%s'\n%s", argv[i], branch_usage); return 2; }
+    else if (!a->model) a->model = argv[i];
+    else { fprintf(stderr, "gallop branch: unexpected argument '%s'\n", argv[i]); return 2; }
+  }
+  if (!a->model || !a->out) { fputs(branch_usage, stderr); return 2; }
+  char tail;
+  if (range && (sscanf(range, "%lf:%lf%c", &a->A, &a->B, &tail) != 2 || !(a->A >= 0) || !(a->B > a->A))) {
+    fprintf(stderr, "gallop branch: --wind-range '%s' must be A:B with 0 <= A < B\n", range);
+    return 2;
+  }
+  if (!(a->b.eps > 0) || !(a->b.step.step > 0) || !(a->b.ds_max > 0) || a->b.step.max_points < 2 ||
+      a->b.bisections < 0 || !(a->o.rtol > 0) || !(a->o.atol > 0) || !(a->o.ftol > 0)) {
+    fprintf(stderr, "gallop branch: --eps, --step, --max-step, --rtol, --atol, --ftol must be > 0, "
+                    "--max-points >= 2, --bisections >= 0\n");
+    return 2;
+  }
+  a->b.A = a->A;
+  a->b.B = a->B;
+  return 0;
+}
+
+typedef struct {
+  FILE *f, *fo;
+  int progress;
+  int nspecial;
+  char special[64][160];
+} branch_out;
+
+static int orbit_row(void *ctx, int index, double W, double t, const double h[5])
+{
+  branch_out *bo = ctx;
+  if (bo->fo) fprintf(bo->fo, "%d,%.10g,%.10g,%.10g,%.10g\n", index, W, t, h[0], h[1]);
+  return 0;
+}
+
+static int point_row(void *ctx, const branch_point *p)
+{
+  branch_out *bo = ctx;
+  fprintf(bo->f, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%s,%.10g,%s,%d\n", p->W, p->T,
+          p->m.amplitude_quarter, p->m.amplitude_quarter_y, p->m.amplitude_quarter_z, p->m.amplitude_mid,
+          p->m.max_tension, p->m.min_tension, p->stable ? "yes" : "no", p->max_multiplier, p->bifurcation,
+          p->newton_iters);
+  fflush(bo->f);
+  if (bo->fo) fflush(bo->fo);
+  if (p->bifurcation[0] && bo->nspecial < 64)
+    snprintf(bo->special[bo->nspecial++], sizeof bo->special[0], "%s = %.6f m/s, amplitude %.6g m, period %.6g s",
+             p->bifurcation, p->W, p->m.amplitude_quarter, p->T);
+  if (bo->progress)
+    fprintf(stderr, "gallop branch: point %3d  W = %8.4f m/s  A = %.4g m  T = %.5g s  %s  |mu| %.4f  %s\n",
+            p->index, p->W, p->m.amplitude_quarter, p->T, p->stable ? "stable  " : "unstable", p->max_multiplier,
+            p->bifurcation);
+  return 0;
+}
 
 int cmd_branch(int argc, char **argv)
 {
-  (void)argc; (void)argv;
-  fprintf(stderr, "gallop branch: not implemented yet\n");
-  return 1;
+  branch_args a;
+  int status = branch_parse(argc, argv, &a);
+  if (status) return status;
+  gallop_model *m = cli_read_model(a.model);
+  if (!m) return 1;
+  if (!isnan(a.ice_angle)) onset_set_ice_angle(m, a.ice_angle);
+  char err[1024];
+  orbit_ctx *c = orbit_create(m, &a.o, err, sizeof err);
+  if (!c) { fprintf(stderr, "gallop branch: %s\n", err); model_free(m); return 1; }
+  branch_out bo;
+  memset(&bo, 0, sizeof bo);
+  status = 1;
+  const double t0 = dyn_clock();
+  /* the Hopf point */
+  double Wh = NAN;
+  char *end;
+  const double Wgiven = strtod(a.from, &end);
+  if (end != a.from && !*end) Wh = Wgiven;
+  else if (!strcmp(a.from, "onset") || !strcmp(a.from, "restabilization")) {
+    const int want_onset = !strcmp(a.from, "onset");
+    onset_options oo;
+    onset_options_default(&oo);
+    oo.A = a.A;
+    oo.B = a.B;
+    oo.tol = 1e-5;
+    onset_result orr;
+    if (onset_find(c->sc, &oo, &orr)) {
+      fprintf(stderr, "gallop branch: onset: %s\n", c->sc->err);
+      onset_result_free(&orr);
+      goto done;
+    }
+    for (int k = 0; k < orr.ncross && isnan(Wh); k++)
+      if (orr.cross[k].onset == want_onset && !orr.cross[k].discontinuous) Wh = orr.cross[k].W;
+    onset_result_free(&orr);
+    if (isnan(Wh)) {
+      fprintf(stderr, "gallop branch: no continuous %s crossing in %g:%g m/s (gallop onset lists them)\n", a.from,
+              a.A, a.B);
+      goto done;
+    }
+  } else {
+    fprintf(stderr, "gallop branch: --from-hopf wants onset, restabilization or a wind speed (got '%s')\n", a.from);
+    status = 2;
+    goto done;
+  }
+  bo.f = cli_csv_open(a.out, "wind_speed,period,amplitude_quarter,amplitude_quarter_y,amplitude_quarter_z,"
+                             "amplitude_mid,max_tension,min_tension,stable,max_multiplier,bifurcation,newton_iterations",
+                      argc, argv);
+  if (!bo.f) goto done;
+  if (a.orbits) {
+    bo.fo = cli_csv_open(a.orbits, "point,wind_speed,t,y_quarter,z_quarter", argc, argv);
+    if (!bo.fo) goto done;
+  }
+  bo.progress = cli_progress_enabled();
+  printf("model = %s\n", m->path);
+  if (!isnan(a.ice_angle)) printf("ice_angle = %.6g deg\n", a.ice_angle);
+  printf("wind_range = %g:%g m/s\n", a.A, a.B);
+  printf("hopf_start = %.6f m/s (%s)\n", Wh, a.from);
+  printf("unknowns = %d (section state) + period + wind speed\n", c->nd);
+  printf("integrator = IDAS, rtol %.3g, atol %.3g; Newton ftol %.3g\n", a.o.rtol, a.o.atol, a.o.ftol);
+  fflush(stdout);
+  branch_result res;
+  const int rc = branch_run(c, Wh, &a.b, point_row, a.orbits ? orbit_row : NULL, &bo, &res);
+  for (int k = 0; k < bo.nspecial; k++) printf("%s\n", bo.special[k]);
+  printf("points = %d\n", res.points);
+  if (rc) {
+    fprintf(stderr, "gallop branch: %s\n", res.message);
+    printf("stopped = %s\n", res.failed ? "loss of convergence" : "error");
+  }
+  printf("time_integration = %.3f s (%ld flows)\n", c->tm.integrate, c->tm.flows);
+  printf("time_sensitivities = %.3f s (%ld flows)\n", c->tm.sensitivities, c->tm.sens_flows);
+  printf("time_linear_algebra = %.3f s\n", c->tm.linalg);
+  printf("wall_time = %.3f s\n", dyn_clock() - t0);
+  status = rc ? 1 : 0;
+done:
+  if (bo.f && fclose(bo.f)) status = 1;
+  if (bo.fo && fclose(bo.fo)) status = 1;
+  orbit_free(c);
+  model_free(m);
+  return status;
 }

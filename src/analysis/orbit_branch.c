@@ -1,0 +1,250 @@
+/*
+ * orbit_branch.c -- pseudo-arclength continuation of periodic orbits in W
+ * (see orbit_branch.h).
+ */
+#include "orbit_branch.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+void branch_options_default(branch_options *o)
+{
+  o->A = 0.0;
+  o->B = 1e9;
+  o->eps = 0.01;
+  cont_options_default(&o->step);
+  o->step.method = CONT_ARCLENGTH;
+  o->step.step = 1.0;
+  o->step.max_points = 200;
+  o->step.target_iters = 3;
+  o->step.min_step_fraction = 1.0 / 64.0;
+  o->ds_max = 8.0;
+  o->bisections = 4;
+}
+
+typedef struct {
+  orbit_ctx *c;
+  const branch_options *o;
+  branch_fn fn;
+  branch_row_fn row;
+  void *ctx;
+  int index;
+  double W;                 /* of the point being measured */
+  int nd, N;
+  double *D;
+} branch_run_ctx;
+
+static int row_wrap(void *ctx, double t, const double h[5])
+{
+  branch_run_ctx *b = ctx;
+  return b->row ? b->row(b->ctx, b->index, b->W, t, h) : 0;
+}
+
+/* A converged orbit as a branch point: multipliers and measures. */
+static int describe(branch_run_ctx *b, const orbit_solution *sol, branch_point *p, floquet_result *fl,
+                    char *err, size_t errlen)
+{
+  memset(p, 0, sizeof *p);
+  p->W = sol->W;
+  p->T = sol->T;
+  p->newton_iters = sol->newton_iters;
+  p->bifurcation = "";
+  if (floquet_compute(b->nd, sol->M, fl, err, errlen)) return 1;
+  p->stable = fl->stable;
+  p->n_pos = fl->n_pos;
+  p->n_neg = fl->n_neg;
+  p->n_cpx = fl->n_cpx;
+  p->max_multiplier = fl->max_modulus;
+  p->trivial_distance = fl->trivial_distance;
+  floquet_free(fl);
+  return 0;
+}
+
+static int measure(branch_run_ctx *b, const orbit_solution *sol, branch_point *p, char *err, size_t errlen)
+{
+  if (orbit_move_to(b->c, sol->W, err, errlen)) return 1;
+  b->W = sol->W;
+  return orbit_measure(b->c, sol->x, sol->T, sol->W, &p->m, b->row ? row_wrap : NULL, b, err, errlen);
+}
+
+static int emit(branch_run_ctx *b, branch_point *p, branch_result *res)
+{
+  p->index = b->index++;
+  res->points++;
+  res->W_end = p->W;
+  return b->fn ? b->fn(b->ctx, p) : 0;
+}
+
+/* u = (x, T, W) of a solution */
+static void pack(const orbit_solution *sol, int nd, double *u)
+{
+  memcpy(u, sol->x, (size_t)nd * sizeof *u);
+  u[nd] = sol->T;
+  u[nd + 1] = sol->W;
+}
+
+/* The corrector from u0 + s tau / D (arclength s along tau from u0). */
+static int corrector(branch_run_ctx *b, const double *u0, const double *tau, double s, double *upred,
+                     orbit_solution *sol)
+{
+  const int nd = b->nd;
+  for (int k = 0; k < b->N; k++) upred[k] = u0[k] + s * tau[k] / b->D[k];
+  const orbit_arclength arc = { tau, b->D, upred };
+  return orbit_solve_arc(b->c, upred[nd + 1], upred, upred[nd], &arc, sol);
+}
+
+static void secant(const branch_run_ctx *b, const double *ua, const double *ub, double *tau)
+{
+  double n = 0.0;
+  for (int k = 0; k < b->N; k++) {
+    tau[k] = (ub[k] - ua[k]) * b->D[k];
+    n += tau[k] * tau[k];
+  }
+  n = sqrt(n);
+  for (int k = 0; k < b->N; k++) tau[k] /= n;
+}
+
+int branch_run(orbit_ctx *c, double W_h, const branch_options *o, branch_fn fn, branch_row_fn row,
+               void *ctx, branch_result *res)
+{
+  memset(res, 0, sizeof *res);
+  const int nd = c->nd, N = nd + 2;
+  branch_run_ctx b = { c, o, fn, row, ctx, 0, W_h, nd, N, NULL };
+  double *x = malloc((size_t)nd * sizeof *x), *yeq = malloc((size_t)c->n * sizeof *yeq);
+  double *uprev = malloc((size_t)N * sizeof *uprev), *ucur = malloc((size_t)N * sizeof *ucur);
+  double *unew = malloc((size_t)N * sizeof *unew), *tau = malloc((size_t)N * sizeof *tau);
+  double *upred = malloc((size_t)N * sizeof *upred);
+  b.D = malloc((size_t)N * sizeof *b.D);
+  orbit_solution sol, bis;
+  memset(&sol, 0, sizeof sol);
+  memset(&bis, 0, sizeof bis);
+  floquet_result fl;
+  branch_point pcur, pnew, pb;
+  char err[512], name[64];
+  int status = 1;
+  if (!x || !yeq || !uprev || !ucur || !unew || !tau || !upred || !b.D) {
+    snprintf(res->message, sizeof res->message, "branch: out of memory");
+    goto done;
+  }
+  /* the Hopf end of the branch */
+  double Th;
+  if (orbit_start_mode(c, W_h, NULL, o->eps, x, &Th, name, sizeof name, err, sizeof err)) {
+    snprintf(res->message, sizeof res->message, "branch: start at the Hopf point W = %g m/s: %s", W_h, err);
+    goto done;
+  }
+  dae_state_from_static(c->d, c->sc->q, yeq);
+  orbit_section(c, yeq, uprev);
+  uprev[nd] = Th;
+  uprev[nd + 1] = W_h;
+  for (int k = 0; k < nd; k++) b.D[k] = 1.0 / c->scale[k];
+  b.D[nd] = 1.0 / (0.01 * Th);
+  b.D[nd + 1] = 1.0 / (0.01 * fmax(W_h, 1.0));
+  memset(&pcur, 0, sizeof pcur);
+  pcur.W = W_h;
+  pcur.T = Th;
+  pcur.bifurcation = "hopf";
+  pcur.max_multiplier = 1.0;
+  if (emit(&b, &pcur, res)) { status = 0; goto done; }
+
+  /* the first orbit: amplitude eps along the mode */
+  memcpy(ucur, x, (size_t)nd * sizeof *x);
+  ucur[nd] = Th;
+  ucur[nd + 1] = W_h;
+  secant(&b, uprev, ucur, tau);
+  {
+    double s0 = 0.0;
+    for (int k = 0; k < N; k++) s0 += tau[k] * (ucur[k] - uprev[k]) * b.D[k];
+    if (corrector(&b, uprev, tau, s0, upred, &sol)) {
+      snprintf(res->message, sizeof res->message, "branch: first orbit near the Hopf point: %s", sol.why);
+      goto done;
+    }
+  }
+  if (describe(&b, &sol, &pcur, &fl, err, sizeof err) || measure(&b, &sol, &pcur, err, sizeof err)) {
+    snprintf(res->message, sizeof res->message, "branch: %s", err);
+    goto done;
+  }
+  pack(&sol, nd, ucur);
+  if (emit(&b, &pcur, res)) { status = 0; goto done; }
+
+  double ds = o->step.step;
+  const double ds_min = o->step.step * o->step.min_step_fraction;
+  for (int k = 0; res->points < o->step.max_points; k++) {
+    secant(&b, uprev, ucur, tau);
+    orbit_solution_free(&sol);
+    if (corrector(&b, ucur, tau, ds, upred, &sol)) {
+      ds *= 0.5;
+      if (ds < ds_min) {
+        res->failed = 1;
+        snprintf(res->message, sizeof res->message, "branch: the corrector failed at W = %.6g m/s with the "
+                 "smallest step (loss of convergence): %.500s", upred[nd + 1], sol.why);
+        goto done;
+      }
+      continue;
+    }
+    if (describe(&b, &sol, &pnew, &fl, err, sizeof err)) {
+      snprintf(res->message, sizeof res->message, "branch: %s", err);
+      goto done;
+    }
+    pack(&sol, nd, unew);
+    /* special points between ucur and unew */
+    const int fold_W = (unew[nd + 1] - ucur[nd + 1]) * (ucur[nd + 1] - uprev[nd + 1]) < 0.0;
+    const char *kind = pnew.n_pos != pcur.n_pos ? "fold" : pnew.n_neg != pcur.n_neg ? "period-doubling"
+                     : pnew.n_cpx != pcur.n_cpx ? "torus" : fold_W ? "fold" : NULL;
+    if (kind) {
+      /* bisection in s on the multiplier counts (for a fold seen only in W:
+       * on the sign of the W change from ucur) */
+      double slo = 0.0, shi = ds;
+      int have = 0;
+      branch_point plo = pcur;
+      for (int j = 0; j < o->bisections; j++) {
+        const double sm = 0.5 * (slo + shi);
+        orbit_solution_free(&bis);
+        if (corrector(&b, ucur, tau, sm, upred, &bis)) break;
+        if (describe(&b, &bis, &pb, &fl, err, sizeof err)) break;
+        int same_as_lo;
+        if (pnew.n_pos != pcur.n_pos || pnew.n_neg != pcur.n_neg || pnew.n_cpx != pcur.n_cpx)
+          same_as_lo = pb.n_pos == plo.n_pos && pb.n_neg == plo.n_neg && pb.n_cpx == plo.n_cpx;
+        else  /* W still moving as from uprev to ucur */
+          same_as_lo = (bis.W - ucur[nd + 1]) * (ucur[nd + 1] - uprev[nd + 1]) > 0.0 &&
+                       (unew[nd + 1] - bis.W) * (ucur[nd + 1] - uprev[nd + 1]) < 0.0;
+        if (same_as_lo) slo = sm;
+        else shi = sm;
+        have = 1;
+        if (measure(&b, &bis, &pb, err, sizeof err)) { have = 0; break; }
+      }
+      if (have) {
+        pb.bifurcation = kind;
+        if (emit(&b, &pb, res)) { status = 0; goto done; }
+      } else
+        pnew.bifurcation = kind;
+    }
+    if (measure(&b, &sol, &pnew, err, sizeof err)) {
+      snprintf(res->message, sizeof res->message, "branch: %s", err);
+      goto done;
+    }
+    const int out = sol.W < o->A || sol.W > o->B;
+    const int back = pnew.m.amplitude_quarter < 0.5 * o->eps && pnew.m.amplitude_quarter < pcur.m.amplitude_quarter;
+    if (out || back || res->points + 1 >= o->step.max_points) {
+      if (!pnew.bifurcation[0]) pnew.bifurcation = back ? "hopf" : "end";
+      emit(&b, &pnew, res);
+      status = 0;
+      goto done;
+    }
+    if (emit(&b, &pnew, res)) { status = 0; goto done; }
+    /* the step: aim at target_iters Newton iterations */
+    const double f = sol.newton_iters > 0 ? (double)o->step.target_iters / sol.newton_iters : 2.0;
+    ds *= fmin(2.0, fmax(0.5, f));
+    ds = fmin(ds, o->ds_max);
+    memcpy(uprev, ucur, (size_t)N * sizeof *ucur);
+    memcpy(ucur, unew, (size_t)N * sizeof *ucur);
+    pcur = pnew;
+  }
+  status = 0;
+done:
+  orbit_solution_free(&sol);
+  orbit_solution_free(&bis);
+  free(x); free(yeq); free(uprev); free(ucur); free(unew); free(tau); free(upred); free(b.D);
+  return status;
+}

@@ -1,0 +1,77 @@
+/*
+ * orbit_branch.h -- the branch of periodic orbits in the wind speed W from a
+ * Hopf point, by pseudo-arclength continuation of the shooting equations
+ * (orbit_shoot.h), with the Floquet multipliers at every point (issue 11;
+ * docs/orbits.md).
+ *
+ * Start.  At the Hopf point W_h (gallop onset), the least stable mode phi
+ * (frequency omega) gives the zero-amplitude end of the branch:
+ *   u_h = (x_eq(W_h), 2 pi / omega, W_h).
+ * The first orbit solves the shooting equations with the arclength
+ * condition along tau_0 = (Re phi, 0, 0) (scaled) through
+ * u_h + eps (Re phi, 0, 0): its l/4 amplitude is about eps, and the
+ * corrector finds its W (above W_h for a supercritical, below for a
+ * subcritical Hopf point) -- no Lyapunov coefficient needed.
+ * Steps.  Secant predictor u_k + ds tau_k, tau_k = (u_k - u_{k-1}) / |.|_D;
+ * the step control of the static continuation (continuation.h's
+ * vocabulary): ds scaled by target_iters / iterations within [1/2, 2],
+ * halved on a failed corrector down to step * min_step_fraction.
+ * Scales D: each unknown by its kind's size on the first orbit, T by 1 % of
+ * the Hopf period, W by 1 % of W_h.
+ * Special points between two points, from the multipliers (floquet.h):
+ *   fold              W turns back (the secant's W component changes sign),
+ *                     or n_pos changes;
+ *   period-doubling   n_neg changes;
+ *   torus             n_cpx changes;
+ * located by bisection in the arclength (bisections corrector solves),
+ * reported at the last bisected point.
+ * End: W outside [A, B], the amplitude back below eps / 2 (another Hopf
+ * point), max_points, or a corrector failing at the smallest step.
+ */
+#ifndef GALLOP_ORBIT_BRANCH_H
+#define GALLOP_ORBIT_BRANCH_H
+
+#include "continuation.h"
+#include "floquet.h"
+#include "orbit_shoot.h"
+
+typedef struct {
+  double A, B;              /* wind range, m/s                                  */
+  double eps;               /* m, l/4 size of the first orbit (0.01)             */
+  cont_options step;        /* step (first ds, scaled: 1), min_step_fraction,
+                               max_points, target_iters (3)                      */
+  double ds_max;            /* largest scaled step (8)                           */
+  int bisections;           /* per special point (4)                             */
+} branch_options;
+
+void branch_options_default(branch_options *o);
+
+typedef struct {
+  int index;
+  double W, T;
+  orbit_measures m;
+  int stable, n_pos, n_neg, n_cpx;
+  double max_multiplier, trivial_distance;
+  int newton_iters;
+  const char *bifurcation; /* "", "hopf", "fold", "period-doubling", "torus", "end" */
+} branch_point;
+
+/* Called at every point (the Hopf point first, amplitude 0); non-zero stops. */
+typedef int (*branch_fn)(void *ctx, const branch_point *p);
+/* Every sample of the period measured at point index (orbit_measure's rows),
+ * before that point's branch_fn call. */
+typedef int (*branch_row_fn)(void *ctx, int index, double W, double t, const double h[5]);
+
+typedef struct {
+  int points;
+  int failed;
+  char message[768];
+  double W_end;
+} branch_result;
+
+/* From the Hopf point W_h (the equilibrium is moved there).  0 on a
+ * regular end, 1 on failure (res->message; the points reported stay). */
+int branch_run(orbit_ctx *c, double W_h, const branch_options *o, branch_fn fn, branch_row_fn row,
+               void *ctx, branch_result *res);
+
+#endif
