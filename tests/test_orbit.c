@@ -23,7 +23,7 @@
 #include "test_orbit_util.h"
 #include "test_util.h"
 
-gallop_model *orbit_test_model(int elements, double ratio, double diameter)
+gallop_model *orbit_test_model(int elements, double ratio, double diameter, const char *table)
 {
   const char *src = "models/verification/den_hartog_taut.cfg";
   FILE *in = fopen(src, "r");
@@ -41,7 +41,7 @@ gallop_model *orbit_test_model(int elements, double ratio, double diameter)
     else if (strstr(line, "elements           = 16;")) { fprintf(out, "  elements = %d;\n", elements); hits++; }
     else if (strstr(line, "elements = 8;")) { fprintf(out, "  elements = %d;\n", elements / 2); hits++; }
     else if (strstr(line, "table    = \"../aero/den_hartog.csv\";")) {
-      fprintf(out, "  table = \"%s/models/aero/den_hartog.csv\";\n", cwd);
+      fprintf(out, "  table = \"%s/models/aero/%s\";\n", cwd, table);
       hits++;
     } else
       fputs(line, out);
@@ -61,7 +61,7 @@ double orbit_test_onset(gallop_model *m, double *freq_hz)
   cr_assert_not_null(c, "%s", err);
   onset_options o;
   onset_options_default(&o);
-  o.A = 8.0;
+  o.A = 2.0;
   o.B = 14.0;
   o.step = 0.5;
   o.tol = 1e-5;
@@ -81,7 +81,7 @@ double orbit_test_onset(gallop_model *m, double *freq_hz)
  * (the flow map's derivative is checked, not a property of orbits). */
 Test(orbit, monodromy_against_central_differences, .timeout = 120)
 {
-  gallop_model *m = orbit_test_model(8, 0.05, 0.3);
+  gallop_model *m = orbit_test_model(8, 0.05, 0.3, "den_hartog.csv");
   orbit_options o;
   orbit_options_default(&o);
   o.rtol = 1e-10;
@@ -161,7 +161,7 @@ static int keep_last(void *ctx, double t, const double *y)
  * `gallop run`'s integrator (dyn_run, IDA) from its state come back to it. */
 Test(orbit, converged_orbit_trivial_multiplier_and_twenty_periods, .timeout = 180)
 {
-  gallop_model *m = orbit_test_model(8, 0.05, 0.3);
+  gallop_model *m = orbit_test_model(8, 0.05, 0.3, "den_hartog.csv");
   double f;
   const double Wcr = orbit_test_onset(m, &f);
   orbit_options o;
@@ -251,7 +251,7 @@ static int log_point(void *ctx, const branch_point *p)
  * (fitted exponent 0.5 +- 0.02), and the period of the critical mode. */
 Test(orbit, den_hartog_branch_from_the_hopf_point, .timeout = 240)
 {
-  gallop_model *m = orbit_test_model(8, 0.05, 0.3);
+  gallop_model *m = orbit_test_model(8, 0.05, 0.3, "den_hartog.csv");
   double f;
   const double Wcr = orbit_test_onset(m, &f);
   orbit_options o;
@@ -291,6 +291,47 @@ Test(orbit, den_hartog_branch_from_the_hopf_point, .timeout = 240)
   cr_assert(fabs(W0 - Wcr) < 1e-3, "branch starts at %.6f m/s, onset %.6f m/s", W0, Wcr);
   cr_assert(fabs(beta - 0.5) < 0.02, "amplitude exponent %.4f", beta);
   cr_assert(fabs(T0 * f - 1.0) < 1e-3, "period at A -> 0: %.7f s, critical mode %.7f s", T0, 1.0 / f);
+  orbit_free(c);
+  model_free(m);
+}
+
+/* Subcritical: C_L = -2 sin a - 3 sin^3 a + 6 sin^5 a (models/aero/
+ * subcritical.csv).  The branch leaves the Hopf point unstable towards lower
+ * W (one real multiplier above 1), turns at a fold where that multiplier
+ * passes +1, and is stable beyond it. */
+Test(orbit, subcritical_branch_turns_at_a_fold, .timeout = 300)
+{
+  gallop_model *m = orbit_test_model(8, 0.05, 0.3, "subcritical.csv");
+  double f;
+  const double Wh = orbit_test_onset(m, &f);
+  orbit_options o;
+  orbit_options_default(&o);
+  char err[1024];
+  orbit_ctx *c = orbit_create(m, &o, err, sizeof err);
+  cr_assert_not_null(c, "%s", err);
+  branch_options bo;
+  branch_options_default(&bo);
+  bo.A = 2.0;
+  bo.B = 5.6;                 /* the Hopf point is at 5.56 */
+  bo.step.max_points = 14;    /* past the fold, a few stable points */
+  bo.step.step = 4.0;
+  bo.ds_max = 64.0;
+  branch_log l;
+  memset(&l, 0, sizeof l);
+  branch_result res;
+  cr_assert_eq(branch_run(c, Wh, &bo, log_point, NULL, &l, &res), 0, "%s", res.message);
+  int fold = -1;
+  for (int k = 1; k < l.n; k++) {
+    cr_log_info("W = %.5f: A = %.4f m, %s %s", l.W[k], l.A[k], l.stable[k] ? "stable" : "unstable", l.bif[k]);
+    if (!strcmp(l.bif[k], "fold") && fold < 0) fold = k;
+  }
+  cr_assert(fold > 1, "no fold found");
+  cr_assert(l.W[1] < Wh, "subcritical: the branch must leave the Hopf point towards lower W");
+  for (int k = 1; k < fold; k++) cr_assert(!l.stable[k], "point %d before the fold is stable", k);
+  for (int k = fold + 1; k < l.n; k++) cr_assert(l.stable[k], "point %d after the fold is unstable", k);
+  /* the fold is the smallest W of the branch */
+  for (int k = 1; k < l.n; k++) cr_assert(l.W[k] >= l.W[fold] - 1e-3, "W %g below the fold %g", l.W[k], l.W[fold]);
+  cr_log_info("Hopf %.5f m/s, fold %.5f m/s at A = %.4f m", Wh, l.W[fold], l.A[fold]);
   orbit_free(c);
   model_free(m);
 }

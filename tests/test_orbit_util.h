@@ -7,8 +7,9 @@
 #include "model/model.h"
 
 /* den_hartog_taut.cfg with elements beam elements (aero elements
- * elements / 2), the damping ratio and the diameter replaced. */
-gallop_model *orbit_test_model(int elements, double ratio, double diameter);
+ * elements / 2), the damping ratio, the diameter and the table (a file of
+ * models/aero/) replaced. */
+gallop_model *orbit_test_model(int elements, double ratio, double diameter, const char *table);
 
 /* The linear onset speed (tolerance 1e-5 m/s) and its mode's frequency. */
 double orbit_test_onset(gallop_model *m, double *freq_hz);
