@@ -127,6 +127,7 @@ typedef struct {
   double W;
   int nsx;                  /* sensitivities with respect to x0 (the rest: W) */
   int rc;                   /* last assembly code                               */
+  char msg[256];            /* IDAS's last error message                        */
 } flow_data;
 
 static int flow_res(realtype t, N_Vector yy, N_Vector yp, N_Vector rr, void *ud)
@@ -180,6 +181,14 @@ static int flow_res_sens(int Ns, realtype t, N_Vector yy, N_Vector yp, N_Vector 
   return 0;
 }
 
+/* IDAS's messages go into the failure report, not to stderr. */
+static void flow_err(int code, const char *module, const char *function, char *msg, void *ud)
+{
+  (void)code; (void)module;
+  flow_data *f = ud;
+  snprintf(f->msg, sizeof f->msg, "%s: %s", function, msg);
+}
+
 static void flag_text(int rc, char *buf, size_t len)
 {
   char *name = IDAGetReturnFlagName(rc);
@@ -193,7 +202,7 @@ int orbit_flow(orbit_ctx *c, const double *x0, double T, double W, double *xT, d
   const double w0 = dyn_clock();
   const int n = c->n, nd = c->nd;
   const int Ns = M ? nd + (xW ? 1 : 0) : 0;
-  flow_data fd = { c, W, nd, 0 };
+  flow_data fd = { c, W, nd, 0, "" };
   SUNContext ctx = NULL;
   void *mem = NULL;
   N_Vector y = NULL, yp = NULL, id = NULL, *yS = NULL, *ypS = NULL;
@@ -219,11 +228,16 @@ int orbit_flow(orbit_ctx *c, const double *x0, double T, double W, double *xT, d
   STEP(IDAInit(mem, flow_res, 0.0, y, yp), "IDAInit");
   STEP(IDASStolerances(mem, c->o.rtol, c->o.atol), "IDASStolerances");
   STEP(IDASetUserData(mem, &fd), "IDASetUserData");
+  STEP(IDASetErrHandlerFn(mem, flow_err, &fd), "IDASetErrHandlerFn");
   STEP(IDASetId(mem, id), "IDASetId");
   STEP(IDASetMaxNumSteps(mem, 1000000), "IDASetMaxNumSteps");
   STEP(IDASetStopTime(mem, T), "IDASetStopTime");
   STEP(IDASetLinearSolver(mem, LS, J), "IDASetLinearSolver");
   STEP(IDASetJacFn(mem, flow_jac), "IDASetJacFn");
+  /* the state's consistent start first, then (below) the sensitivities'
+   * from a consistent state: one Newton problem at a time */
+  STEP(IDACalcIC(mem, IDA_YA_YDP_INIT, 1e-2 * T), "IDACalcIC");
+  STEP(IDAGetConsistentIC(mem, y, yp), "IDAGetConsistentIC");
   if (Ns > 0) {
     yS = N_VCloneVectorArray(Ns, y);
     ypS = N_VCloneVectorArray(Ns, y);
@@ -240,9 +254,11 @@ int orbit_flow(orbit_ctx *c, const double *x0, double T, double W, double *xT, d
     STEP(IDASensInit(mem, Ns, IDA_STAGGERED, flow_res_sens, yS, ypS), "IDASensInit");
     STEP(IDASensSStolerances(mem, c->o.rtol, atolS), "IDASensSStolerances");
     STEP(IDASetSensErrCon(mem, c->o.sens_errcon ? SUNTRUE : SUNFALSE), "IDASetSensErrCon");
+    STEP(IDAReInit(mem, 0.0, y, yp), "IDAReInit");
+    STEP(IDASensReInit(mem, IDA_STAGGERED, yS, ypS), "IDASensReInit");
+    STEP(IDACalcIC(mem, IDA_YA_YDP_INIT, 1e-2 * T), "IDACalcIC (sensitivities)");
+    STEP(IDAGetConsistentIC(mem, y, yp), "IDAGetConsistentIC");
   }
-  STEP(IDACalcIC(mem, IDA_YA_YDP_INIT, 1e-2 * T), "IDACalcIC");
-  STEP(IDAGetConsistentIC(mem, y, yp), "IDAGetConsistentIC");
   memcpy(c->yalg, N_VGetArrayPointer(y), (size_t)n * sizeof(double));
   if (f0)
     for (int k = 0; k < nd; k++) f0[k] = N_VGetArrayPointer(yp)[c->didx[k]];
@@ -274,8 +290,9 @@ fail:
     if (rc < 0) flag_text(rc, name, sizeof name);
     realtype tcur = 0.0;
     if (mem) IDAGetCurrentTime(mem, &tcur);
-    snprintf(err, errlen, "IDAS%s: %s failed at t = %.6g s of T = %.6g s (W = %g m/s)%s%s%s", Ns ? " (with sensitivities)" : "",
-             what, (double)tcur, T, W, name[0] ? ": " : "", name,
+    snprintf(err, errlen, "IDAS%s: %s failed at t = %.6g s of T = %.6g s (W = %g m/s)%s%s%s%s%s",
+             Ns ? " (with sensitivities)" : "", what, (double)tcur, T, W, name[0] ? ": " : "", name,
+             fd.msg[0] ? " -- " : "", fd.msg,
              fd.rc == 2 ? "; a nodal rotation reached |theta| > 0.9 pi" : fd.rc == 1 ? "; an element rotation near pi" : "");
   }
   if (mem) IDAFree(&mem);
