@@ -26,6 +26,8 @@ static const char usage[] =
   "                            max_tension,newton_iterations\n"
   "      --method natural|arclength        (default natural; arclength passes folds)\n"
   "      --profile W --out FILE            CSV x,swing_deg,twist_deg,y,z along the span\n"
+  "      --vtk DIR             ParaView series DIR/static.pvd of the equilibrium\n"
+  "                          (the summary also gives each support's reaction)\n"
   "  modes MODEL [options]   modes of the linearization at an equilibrium\n"
   "      --out FILE            write index,frequency_hz,damping_ratio,growth_rate,type\n"
   "      --wind W              wind speed, m/s (default: the model's wind.speed)\n"
@@ -33,6 +35,10 @@ static const char usage[] =
   "      --eigensolver auto|dense|arnoldi  (default auto: LAPACK dggev, every mode,\n"
   "                            up to 1000 unknowns; ARPACK shift-invert Arnoldi,\n"
   "                            the ~15 lowest modes, above); also for stability, onset\n"
+  "      --shapes FILE         mode,type,frequency_hz,node,x0,ux_re,ux_im,...,rz_im\n"
+  "      --modes NAME,...      the modes of --shapes/--vtk (default: the --count first)\n"
+  "      --vtk DIR             DIR/mode_NAME.pvd: each mode animated by phase\n"
+  "      --vtk-amplitude A     largest translation in the VTK frames, m (default 1)\n"
   "  stability MODEL --wind-range A:B:STEP --out FILE\n"
   "                          largest growth rate along the static branch:\n"
   "                          wind_speed,max_growth_rate,frequency_hz,type\n"
@@ -52,6 +58,15 @@ static const char usage[] =
   "      --max-step H          largest internal step, s\n"
   "      --max-steps N         internal steps allowed per output step (default 100000)\n"
   "      --max-order K         BDF order limit of ida and cvode (default 5)\n"
+  "      --stations X1,X2,...  the CSV at these points, m along the span, instead\n"
+  "                            of l/4, l/2: t,y_X,z_X,twist_X_deg,...\n"
+  "      --forces FILE         t,axial_E...,supportK_fx..._mz: element axial forces\n"
+  "                            and support reactions (global axes) at every row\n"
+  "      --fields FILE         t,ux_N,uy_N,uz_N,rx_N,ry_N,rz_N for every node N\n"
+  "      --envelope FILE       per node over t >= settle: peak-to-peak y, z and the\n"
+  "                            best-fit ellipse of the y-z orbit\n"
+  "      --settle T            start of the envelope's window, s (default T/2)\n"
+  "      --vtk DIR             ParaView series DIR/run.pvd, one frame per row\n"
   "  compare MODEL --wind W --duration T [options]\n"
   "                          every integrator and tolerance against a reference\n"
   "                          (IDA, 100 times tighter): errors, statistics, CSV and\n"
@@ -88,11 +103,16 @@ static const char usage[] =
   "      --orbits FILE         the l/4 y-z orbit at every point\n"
   "  help                    this text\n"
   "\n"
+  "Every command takes --set KEY=VALUE (repeatable): override one model-file key,\n"
+  "validated as if written in the file, e.g. --set ice.angle=30 --set cable.elements=64\n"
+  "\n"
   "Output: summaries as `name = value unit` lines on stdout; CSV files with one\n"
   "header line and a FILE.meta beside them. See docs/cli.md.\n";
 
 int main(int argc, char **argv)
 {
+  const int rc = cli_take_sets(&argc, argv);
+  if (rc) return rc;
   if (argc < 2 || !strcmp(argv[1], "help") || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
     fputs(usage, stdout);
     return argc < 2 ? 2 : 0;
