@@ -189,6 +189,54 @@ static void flow_err(int code, const char *module, const char *function, char *m
   snprintf(f->msg, sizeof f->msg, "%s: %s", function, msg);
 }
 
+extern void dgesv_(const int *n, const int *nrhs, double *a, const int *lda, int *ipiv, double *b,
+                   const int *ldb, int *info);
+
+/* Consistent sensitivity starts at a consistent (y, yp): s_j = e_j on the
+ * differential unknowns; the algebraic parts of s_j and the differential
+ * parts of s_j' from A s + B s' (+ dR/dW) = 0, i.e. the dense system whose
+ * columns are A's for the algebraic variables and B's for the differential
+ * ones (index 1: nonsingular), all right-hand sides at once (LAPACK dgesv).
+ * IDACalcIC's own sensitivity correction fails on S1 (line search). */
+static int sens_start(orbit_ctx *c, flow_data *fd, const double *y, const double *yp, int Ns, N_Vector *yS,
+                      N_Vector *ypS)
+{
+  gallop_dae *d = c->d;
+  const int n = c->n;
+  double *G = calloc((size_t)n * n, sizeof *G), *R = calloc((size_t)n * Ns, sizeof *R);
+  int *ipiv = malloc((size_t)n * sizeof *ipiv), info = 0, status = 1;
+  if (!G || !R || !ipiv) { snprintf(fd->msg, sizeof fd->msg, "out of memory"); goto done; }
+  int rc = dae_jacobians(d, y, yp, fd->W, NULL, c->A, c->B);
+  if (!rc && Ns > fd->nsx) rc = dae_dW(d, y, yp, fd->W, c->FW);
+  if (rc) { snprintf(fd->msg, sizeof fd->msg, "assembly code %d", rc); goto done; }
+  for (int col = 0; col < n; col++) {
+    const double *src = c->id[col] == 1.0 ? c->B : c->A;
+    for (sunindextype p = d->colptr[col]; p < d->colptr[col + 1]; p++) G[(size_t)col * n + d->rowind[p]] = src[p];
+  }
+  for (int j = 0; j < Ns; j++) {
+    double *r = R + (size_t)j * n;
+    if (j < fd->nsx) {
+      const int col = c->didx[j];
+      for (sunindextype p = d->colptr[col]; p < d->colptr[col + 1]; p++) r[d->rowind[p]] = -c->A[p];
+    } else
+      for (int i = 0; i < n; i++) r[i] = -c->FW[i];
+  }
+  dgesv_(&n, &Ns, G, &n, ipiv, R, &n, &info);
+  if (info) { snprintf(fd->msg, sizeof fd->msg, "LAPACK dgesv INFO = %d", info); goto done; }
+  for (int j = 0; j < Ns; j++) {
+    double *sy = N_VGetArrayPointer(yS[j]), *sp = N_VGetArrayPointer(ypS[j]);
+    const double *z = R + (size_t)j * n;
+    for (int i = 0; i < n; i++) {
+      if (c->id[i] == 1.0) { sp[i] = z[i]; sy[i] = (j < fd->nsx && i == c->didx[j]) ? 1.0 : 0.0; }
+      else { sy[i] = z[i]; sp[i] = 0.0; }
+    }
+  }
+  status = 0;
+done:
+  free(G); free(R); free(ipiv);
+  return status;
+}
+
 static void flag_text(int rc, char *buf, size_t len)
 {
   char *name = IDAGetReturnFlagName(rc);
@@ -254,10 +302,11 @@ int orbit_flow(orbit_ctx *c, const double *x0, double T, double W, double *xT, d
     STEP(IDASensInit(mem, Ns, IDA_STAGGERED, flow_res_sens, yS, ypS), "IDASensInit");
     STEP(IDASensSStolerances(mem, c->o.rtol, atolS), "IDASensSStolerances");
     STEP(IDASetSensErrCon(mem, c->o.sens_errcon ? SUNTRUE : SUNFALSE), "IDASetSensErrCon");
+    what = "consistent sensitivity start";
+    rc = 0;
+    if (sens_start(c, &fd, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), Ns, yS, ypS)) goto fail;
     STEP(IDAReInit(mem, 0.0, y, yp), "IDAReInit");
     STEP(IDASensReInit(mem, IDA_STAGGERED, yS, ypS), "IDASensReInit");
-    STEP(IDACalcIC(mem, IDA_YA_YDP_INIT, 1e-2 * T), "IDACalcIC (sensitivities)");
-    STEP(IDAGetConsistentIC(mem, y, yp), "IDAGetConsistentIC");
   }
   memcpy(c->yalg, N_VGetArrayPointer(y), (size_t)n * sizeof(double));
   if (f0)

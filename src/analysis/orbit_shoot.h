@@ -14,7 +14,8 @@
  *   M = d phi / d x0  (monodromy at a periodic orbit), nd sensitivities
  *       s_j' with residual A s_j + B s_j' = 0 (A = dR/dy, B = dR/dy',
  *       dae_jacobians), s_j(0) = e_j on the differential components, the
- *       algebraic parts and s_j'(0) made consistent by IDACalcIC;
+ *       algebraic parts and s_j'(0) from that residual at t = 0 (dense
+ *       dgesv, after IDACalcIC made the state consistent);
  *   d phi / d T = x'(T);
  *   d phi / d W, one more sensitivity with residual A s + B s' + dR/dW.
  * Staggered corrector; the sensitivities are left out of the error test by
