@@ -21,6 +21,8 @@ int cmd_run(int argc, char **argv);
 int cmd_compare(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
 int cmd_study(int argc, char **argv);
+int cmd_orbit(int argc, char **argv);
+int cmd_branch(int argc, char **argv);
 
 /* Remove every `--set KEY=VALUE` (and `--set=KEY=VALUE`) from argv, keeping
  * them for cli_read_model, so that every command takes them.  0, or 2 after
