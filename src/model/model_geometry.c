@@ -210,6 +210,8 @@ static int elem_int(mk_ctx *c, const config_setting_t *s, int i, const char *key
   return mk_error(c, e, key, "node indices must be integers (got %s)", mk_type_name(e));
 }
 
+static int read_explicit_prestress(mk_ctx *c, const config_setting_t *root, gallop_model *m);
+
 int model_read_explicit(mk_ctx *c, const config_setting_t *root, gallop_model *m)
 {
   char key[64];
@@ -299,7 +301,57 @@ int model_read_explicit(mk_ctx *c, const config_setting_t *root, gallop_model *m
                     "node %d is not connected to any element", i);
     }
   free(touched);
+  if (rc == 0) rc = read_explicit_prestress(c, root, m);
   return rc;
+}
+
+/* The prestress of explicit geometry: stress_free_lengths = [L0, ..] (m)
+ * or element_tensions = [N, ..] (N, L0 = L / (1 + N/EA)), one number per
+ * element in the order of `elements`; at most one of the two.  Without
+ * either L0 is the chord.  Both are bounded by the strain GALLOP_STRAIN_MAX,
+ * like the cable generator's H/EA, to catch unit mistakes (mm for m, kN
+ * for N). */
+static int read_explicit_prestress(mk_ctx *c, const config_setting_t *root, gallop_model *m)
+{
+  const config_setting_t *sl = config_setting_get_member(root, "stress_free_lengths");
+  const config_setting_t *st = config_setting_get_member(root, "element_tensions");
+  if (sl && st)
+    return mk_error(c, st, "element_tensions",
+                    "give either stress_free_lengths or element_tensions, not both");
+  const config_setting_t *s = sl ? sl : st;
+  if (!s) return 0;
+  const char *name = config_setting_name(s);
+  const int t = config_setting_type(s);
+  if (t != CONFIG_TYPE_ARRAY && t != CONFIG_TYPE_LIST)
+    return mk_error(c, s, name, "must be a list of %d numbers, one per element (got %s)",
+                    m->nelem, mk_type_name(s));
+  if (config_setting_length(s) != m->nelem)
+    return mk_error(c, s, name, "must have one number per element: %d (got %d)", m->nelem,
+                    config_setting_length(s));
+  for (int e = 0; e < m->nelem; e++) {
+    char key[96];
+    snprintf(key, sizeof key, "%s[%d]", name, e);
+    const config_setting_t *v = config_setting_get_elem(s, (unsigned)e);
+    double x;
+    if (mk_as_number(c, v, key, &x) < 0) return -1;
+    const double L = m->L0[e];   /* the chord */
+    if (sl) {
+      if (!(x > 0.0))
+        return mk_error(c, v, key, "must be positive (got %g)", x);
+      if (!(fabs(L / x - 1.0) <= GALLOP_STRAIN_MAX))
+        return mk_error(c, v, key,
+                        "strains element %d by %g (chord %g m, stress-free length %g m), more than "
+                        "%g: check units (m)", e, L / x - 1.0, L, x, GALLOP_STRAIN_MAX);
+      m->L0[e] = x;
+    } else {
+      if (!(fabs(x) <= GALLOP_STRAIN_MAX * m->EA))
+        return mk_error(c, v, key,
+                        "strains element %d by N/EA = %g, more than %g: check units (N; "
+                        "EA = %g N)", e, x / m->EA, GALLOP_STRAIN_MAX, m->EA);
+      m->L0[e] = L / (1.0 + x / m->EA);
+    }
+  }
+  return 0;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -23,7 +23,8 @@ int model_check_memory(mk_ctx *c, const config_setting_t *s, const char *key, in
  * Needs the section (EA, mass) and gravity already read. */
 int model_read_cable(mk_ctx *c, const config_setting_t *root, gallop_model *m);
 
-/* nodes = ( [x, y, z], ... ); elements = ( [i, j], ... ); L0 = chord. */
+/* nodes = ( [x, y, z], ... ); elements = ( [i, j], ... ); L0 = chord, or
+ * from stress_free_lengths = [..] or element_tensions = [..] (prestress). */
 int model_read_explicit(mk_ctx *c, const config_setting_t *root, gallop_model *m);
 
 /* supports = ( { node; fix; }, ... ) (required for explicit geometry,

@@ -325,7 +325,8 @@ static int read_aero(mk_ctx *c, const config_setting_t *g, gallop_model *m)
 static int read_model(mk_ctx *c, const config_setting_t *root, gallop_model *m)
 {
   static const char *const keys[] = { "title", "gravity", "section", "cable", "nodes",
-                                      "elements", "section_axis", "supports", "loads",
+                                      "elements", "stress_free_lengths", "element_tensions",
+                                      "section_axis", "supports", "loads",
                                       "static", "aero", "ice", "wind", "damping", NULL };
   if (mk_check_keys(c, root, "", keys) < 0) return -1;
 
@@ -360,6 +361,14 @@ static int read_model(mk_ctx *c, const config_setting_t *root, gallop_model *m)
     const config_setting_t *s = nodes ? nodes : elems;
     return mk_error(c, s, config_setting_name(s),
                     "give either cable = { .. } or nodes and elements, not both");
+  }
+  if (cable) {
+    const config_setting_t *p = config_setting_get_member(root, "stress_free_lengths");
+    if (!p) p = config_setting_get_member(root, "element_tensions");
+    if (p)
+      return mk_error(c, p, config_setting_name(p),
+                      "belongs to explicit geometry; the cable generator sets its prestress with "
+                      "cable.reference or cable.unstretched_length");
   }
   if (!cable && !nodes && !elems)
     return mk_error(c, root, "cable",
