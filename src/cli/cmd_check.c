@@ -15,7 +15,11 @@
  * were measured on the benchmark at 16 uniform elements (end element
  * 16.7 m, boundary layer 0.17 m) and fall in proportion to the end element's
  * length (docs/results.md, "Mesh convergence"). */
-#define END_ELEMENT_WARN_RATIO 10.0
+/* Warn above 20 boundary layers: the recommended mesh's 2 m end elements
+ * (12 layers, S*_graded24.cfg) meet the issue-12 targets, 64 uniform
+ * elements (4.2 m, 25 layers) miss the swing target at 25 m/s (-0.8 %;
+ * results/mesh_convergence_errors.csv). */
+#define END_ELEMENT_WARN_RATIO 20.0
 
 static void check_end_element(const gallop_model *m)
 {
