@@ -94,5 +94,31 @@ awk -F, 'NR == 1 { next } { row[NR] = $0 } $1 == "reference" { for (i = 1; i <= 
              fm, on, v[18]
     }
   }' "$csv" > "$out/mesh_convergence_errors.csv"
+
+# The limit cycle at l/4 at 10 m/s (gallop orbit: shooting, the amplitude
+# definition of gallop sweep), opt-in: ORBITS="elements:end_length:ratio ..."
+# (end_length 0: uniform), e.g. ORBITS="24:2:2 48:0.5:1.5".  Dense shooting
+# costs about the square of the unknowns (docs/orbits.md): 2 min on 24
+# elements, over 10 min on 64 on a shared 2-core machine, so make paper does
+# not run it; the measured rows are in docs/results.md.  Writes
+# OUTDIR/mesh_convergence_orbit.csv.
+if [ -n "${ORBITS:-}" ]; then
+  ocsv="$out/mesh_convergence_orbit.csv"
+  {
+    echo "family,elements,end_length_m,grading_ratio,period_s,amplitude_quarter_m,stable,trivial_multiplier,wall_time_s"
+    for g in $ORBITS; do
+      IFS=: read -r n h r <<< "$g"
+      fam=graded-curved; [ "$h" = 0 ] && fam=uniform-curved
+      say "orbit at 10 m/s: $fam, $n elements, end $h m, ratio $r"
+      "$GALLOP" orbit "$(variant "$n" "$h" "$r" curved)" --wind 10 |
+        awk -v f="$fam" -v n="$n" -v h="$h" -v r="$r" '$1 == "converged" && $3 != "yes" { bad = 1 }
+          $1 == "period" { p = $3 } $1 == "amplitude_quarter" { a = $3 } $1 == "stable" { st = $3 }
+          $1 == "trivial_multiplier" { tm = $3 } $1 == "wall_time" { wt = $3 }
+          END { if (bad || a == "") exit 1; printf "%s,%s,%s,%s,%s,%s,%s,%s,%s\n", f, n, h, r, p, a, st, tm, wt }'
+    done
+  } > "$ocsv.part"
+  mv "$ocsv.part" "$ocsv"
+  say "wrote $ocsv"
+fi
 gnuplot -e "dir='$out'" scripts/mesh_convergence.gp
 say "wrote $csv, $out/mesh_convergence_errors.csv and $out/mesh_convergence.png"
