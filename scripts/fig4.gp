@@ -5,7 +5,7 @@
 set terminal pngcairo size 1300,560 font ",11"
 set output "results/fig4_galloping_amplitude.png"
 set datafile separator ","
-set multiplot layout 1,2 title "Figure 4: galloping at l/4 (representative U-ice coefficients, 16 elements, IDA)"
+set multiplot layout 1,2 title "Figure 4: galloping at l/4 (representative U-ice coefficients, 16 elements; S1 also on the recommended 24-element graded mesh; IDA)"
 set grid
 set key top left
 set xlabel "wind speed W (m/s)"
@@ -16,6 +16,8 @@ set yrange [0:*]
 sel(d) = "< awk -F, 'NR > 1 && $2 == \"".d."\"' "
 plot sel("up")."results/fig4_S1.csv" u 1:3 w lp pt 7 lc rgb "#1f77b4" t "S1 (e = 0) up", \
      sel("down")."results/fig4_S1.csv" u 1:3 w lp pt 6 dt 2 lc rgb "#1f77b4" t "S1 down", \
+     sel("up")."results/fig4_S1_graded24.csv" u 1:3 w lp pt 7 lc rgb "#9467bd" t "S1, recommended mesh (24 graded), up", \
+     sel("down")."results/fig4_S1_graded24.csv" u 1:3 w lp pt 6 dt 2 lc rgb "#9467bd" t "S1, recommended mesh, down", \
      sel("up")."results/fig4_S2.csv" u 1:3 w lp pt 5 lc rgb "#2ca02c" t "S2 (e = 1.68 mm, C_M)", \
      sel("up")."results/fig4_S3.csv" u 1:3 w lp pt 9 lc rgb "#d62728" t "S3 (e = 1.68 mm, no C_M)", \
      sel("up")."results/fig4_S3_worst.csv" u 1:3 w lp pt 7 lc rgb "#ff7f0e" t "S3, ice at 77.26 deg, up", \

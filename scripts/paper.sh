@@ -63,6 +63,9 @@ done
 say "integrators: work-precision comparison on S1 at 10 m/s (60 s, rotary inertia 2e-3)"
 "$GALLOP" compare models/benchmark/S1.cfg --wind 10 --duration 60 --rotary-inertia 2e-3 \
   --out "$out/compare_S1_W10.csv" > /dev/null
+say "integrators: the same on the recommended mesh (S1_graded24)"
+"$GALLOP" compare models/benchmark/S1_graded24.cfg --wind 10 --duration 60 --rotary-inertia 2e-3 \
+  --out "$out/compare_S1_graded24_W10.csv" > /dev/null
 # Figure 4 and the paper's comparison (issue 6): settled galloping amplitude
 # at l/4 against W, each speed started from the previous one, up then back
 # down (gallop sweep, IDA).  S2 and S3 do not gallop with the representative
@@ -83,7 +86,8 @@ grep -q "angle        = $S3_WORST_ANGLE;" "$worst_cfg" || { say "error: could no
 say "linear onset of S3 at the ice angle $S3_WORST_ANGLE deg (NLopt)"
 "$GALLOP" onset "$worst_cfg" --wind-range 0:30 --out "$tmp/onset_S3_worst.csv" > "$tmp/onset_S3_worst.txt"
 sweep_start=$(date +%s)
-sweep_one S1 models/benchmark/S1.cfg 0:25:1 &
+( sweep_one S1 models/benchmark/S1.cfg 0:25:1
+  sweep_one S1_graded24 models/benchmark/S1_graded24.cfg 0:25:1 ) &
 job1=$!
 ( sweep_one S3_worst "$worst_cfg" 8:15:0.5 --t-max 1500
   sweep_one S2 models/benchmark/S2.cfg 0:25:1
@@ -98,7 +102,7 @@ wait "$job2"
 # them; the linear onset and restabilization beside them.
 {
   echo "case,eccentricity_mm,aero_moment,ice_angle_deg,critical_speed,linear_onset,first_stable_galloping,last_stable_galloping,stable_galloping_range,max_amplitude,max_amplitude_wind,linear_restabilization"
-  for c in "S1,0,no,0" "S2,1.68,yes,0" "S3,1.68,no,0" "S3_worst,1.68,no,$S3_WORST_ANGLE"; do
+  for c in "S1,0,no,0" "S1_graded24,0,no,0" "S2,1.68,yes,0" "S3,1.68,no,0" "S3_worst,1.68,no,$S3_WORST_ANGLE"; do
     tag=${c%%,*}
     case $tag in
       S3_worst) lin=$(awk '/^onset = [0-9]/ && !o { o = $3 } /^restabilization = [0-9]/ && !r { r = $3 } END { printf "%s,%s", o, r }' "$tmp/onset_S3_worst.txt") ;;
