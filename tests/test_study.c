@@ -330,3 +330,44 @@ Test(study, random_is_reproducible_and_latin_hypercube_stratified)
   for (int k = 0; k < 5; k++) cr_expect_eq(ints[k], 4, "integer %d drawn %d times", k + 8, ints[k]);
   study_free(s1), study_free(s2), study_free(s3);
 }
+
+/* An orbit study: the galloping case's row carries the values that
+ * `gallop orbit` prints for the same overrides, and the case below the
+ * onset (no cycle to shoot from) is a failed row with its message. */
+Test(study, orbit_rows_match_the_command)
+{
+  make_dir();
+  char path[256], out[300], cmd[2048];
+  write_study("orbit.cfg", "orbit",
+              "options = { wind = 12.2; };\n"
+              "parameters = (\n"
+              "  { key = \"cable.elements\"; values = [8]; derived = ( { key = \"aero.elements\"; value = \"4\"; } ); },\n"
+              "  { key = \"damping.ratio\"; values = [0.05]; },\n"
+              "  { key = \"aero.diameter\"; values = [0.3, 0.25]; }\n"
+              ");\n",
+              path, sizeof path);
+  snprintf(out, sizeof out, "%s/orbit.csv", dir);
+  snprintf(cmd, sizeof cmd, GALLOP " study %s --out %s", path, out);
+  char *log;
+  cr_assert_eq(run(cmd, &log), 0, "%s", log);
+  free(log);
+  char *t = slurp(out);
+  cr_assert_not_null(t);
+  cr_expect(!strncmp(t, "case,cable.elements,damping.ratio,aero.diameter,converged,period,amplitude_quarter,", 82),
+            "header: %.120s", t);
+  char *ok = strstr(t, "\n0,8,0.05,0.3,yes,"), *bad = strstr(t, "\n1,8,0.05,0.25,");
+  cr_assert(ok && bad, "rows:\n%s", t);
+  cr_expect(strstr(bad, ",failed,") != NULL, "case 1 should fail below the onset:\n%s", t);
+  double T = 0, A = 0;
+  cr_assert_eq(sscanf(ok, "\n0,8,0.05,0.3,yes,%lf,%lf,", &T, &A), 2);
+
+  snprintf(cmd, sizeof cmd, GALLOP " orbit " MODEL " --set cable.elements=8 --set aero.elements=4"
+           " --set damping.ratio=0.05 --set aero.diameter=0.3 --wind 12.2");
+  cr_assert_eq(run(cmd, &log), 0, "%s", log);
+  const char *pl = strstr(log, "\nperiod = "), *al = strstr(log, "\namplitude_quarter = ");
+  cr_assert(pl && al, "%s", log);
+  cr_expect_float_eq(strtod(pl + 10, NULL), T, 1e-8 * T, "period %s vs %g", pl, T);
+  cr_expect_float_eq(strtod(al + 21, NULL), A, 1e-8 * A, "amplitude vs %g", A);
+  free(log);
+  free(t);
+}

@@ -88,6 +88,7 @@ typedef struct {
   int progress;
   int nspecial;
   char special[64][160];
+  double max_amp, max_amp_W; /* the largest l/4 amplitude on the branch */
 } branch_out;
 
 static int orbit_row(void *ctx, int index, double W, double t, const double h[5])
@@ -106,6 +107,7 @@ static int point_row(void *ctx, const branch_point *p)
           p->newton_iters);
   fflush(bo->f);
   if (bo->fo) fflush(bo->fo);
+  if (!(p->m.amplitude_quarter <= bo->max_amp)) bo->max_amp = p->m.amplitude_quarter, bo->max_amp_W = p->W;
   if (p->bifurcation[0] && bo->nspecial < 64)
     snprintf(bo->special[bo->nspecial++], sizeof bo->special[0], "%s = %.6f m/s, amplitude %.6g m, period %.6g s",
              p->bifurcation, p->W, p->m.amplitude_quarter, p->T);
@@ -182,6 +184,7 @@ int cmd_branch(int argc, char **argv)
   const int rc = branch_run(c, Wh, &a.b, point_row, a.orbits ? orbit_row : NULL, &bo, &res);
   for (int k = 0; k < bo.nspecial; k++) printf("%s\n", bo.special[k]);
   printf("points = %d\n", res.points);
+  if (res.points > 0) printf("max_amplitude_quarter = %.9g m (at W = %.6f m/s)\n", bo.max_amp, bo.max_amp_W);
   if (rc) {
     fprintf(stderr, "gallop branch: %s\n", res.message);
     printf("stopped = %s\n", res.failed ? "loss of convergence" : "error");

@@ -34,11 +34,17 @@ static const char *const run_names[] = { "completed", "time_reached", "max_abs_y
                                          "max_abs_y_mid", "max_abs_z_mid", "max_abs_twist_mid" };
 static const char *const sweep_names[] = { "up_first_galloping", "up_last_galloping", "up_max_amplitude",
                                            "down_first_galloping", "down_last_galloping", "down_max_amplitude" };
+static const char *const orbit_names[] = { "converged", "period", "amplitude_quarter", "amplitude_quarter_y",
+                                           "amplitude_quarter_z", "amplitude_mid", "max_tension", "min_tension",
+                                           "stable", "max_multiplier", "trivial_multiplier", "newton_iterations" };
+static const char *const branch_names[] = { "hopf", "fold", "period-doubling", "torus", "points",
+                                            "max_amplitude_quarter" };
 static const char *const check_names[] = { "cable_length", "horizontal_tension", "sag", "sag_ratio", "total_mass" };
 static const struct { const char *name; const char *const *names; int n; } analyses[] = {
 #define A(x, t) { x, t, (int)(sizeof t / sizeof t[0]) }
   A("onset", onset_names), A("static", static_names), A("modes", modes_names), A("stability", stability_names),
-  A("run", run_names), A("sweep", sweep_names), A("check", check_names),
+  A("run", run_names), A("sweep", sweep_names), A("check", check_names), A("orbit", orbit_names),
+  A("branch", branch_names),
 #undef A
 };
 
