@@ -2,18 +2,43 @@
 #
 #   make demo    install missing Debian packages, build, run the benchmark
 #   make test    build and run the Criterion test suite
-#   make paper   regenerate the paper's figures and tables in results/
+#   make paper   regenerate the paper's figures and tables in $(OUT)/paper (ignored by git)
+#   make publish copy them into results/, the tracked copy the docs link (on purpose only)
 #   make bench   performance benchmarks (not part of the tests)
+#   make install / uninstall   PREFIX (default /usr/local) and DESTDIR
+#   make sundials-opt          an optimized SUNDIALS in sundials-opt/prefix;
+#                              make SUNDIALS_DIR=/path builds against any SUNDIALS
 
 CC       ?= gcc
 CFLAGS   ?= -O2 -g
 CFLAGS   += -std=c11 -Wall -Wextra -D_DEFAULT_SOURCE -I/usr/include/suitesparse -Isrc
+
+# SUNDIALS: Debian's packages by default; SUNDIALS_DIR=/path (a prefix with
+# include/ and lib/, as a cluster module or a Spack build has) takes that
+# one, found at run time through the rpath.
+SUNDIALS_DIR ?=
+ifneq ($(SUNDIALS_DIR),)
+CFLAGS   := -I$(SUNDIALS_DIR)/include $(CFLAGS)
+SUNDIALS_LIBDIR := $(firstword $(wildcard $(SUNDIALS_DIR)/lib/libsundials_idas.so $(SUNDIALS_DIR)/lib64/libsundials_idas.so))
+LDFLAGS  += -L$(dir $(SUNDIALS_LIBDIR)) -Wl,-rpath,$(dir $(SUNDIALS_LIBDIR))
+endif
 LDLIBS   := -lsundials_idas -lsundials_cvode -lsundials_arkode -lsundials_kinsol \
             -lsundials_sunlinsolklu -lsundials_sunlinsoldense -lsundials_sunmatrixsparse \
             -lsundials_sunmatrixdense -lsundials_nvecserial -lsundials_generic \
-            -lklu -larpack -lnlopt -llapack -lblas -lconfig -lgsl -lgslcblas -lm
+            -lklu -lsuitesparseconfig -larpack -lnlopt -llapack -lblas -lconfig -lgsl -lgslcblas -lm
 
 BUILD    := build
+# Where make demo and make paper write: ignored by git (results/ is the
+# curated copy that docs/ links, refreshed by make publish).
+OUT      := out
+PREFIX   ?= /usr/local
+DATADIR  := $(PREFIX)/share/gallop
+VERSION  := 0.13.0
+# The commit, embedded at build time; a tarball without .git says so.
+GALLOP_GIT := $(shell if git -C $(CURDIR) rev-parse --git-dir >/dev/null 2>&1; then \
+                git -C $(CURDIR) rev-parse --short=12 HEAD; \
+                git -C $(CURDIR) diff --quiet HEAD -- src Makefile || echo '+modified'; \
+              else echo 'unknown (no git)'; fi | tr -d '\n')
 DEBS     := gcc libc6-dev libsundials-dev libsuitesparse-dev libnlopt-dev liblapack-dev libconfig-dev \
             libgsl-dev gnuplot-nox libcriterion-dev libarpack2-dev
 
@@ -28,7 +53,7 @@ GALLOP   := $(BUILD)/gallop
 TESTBIN  := $(BUILD)/test_gallop
 JOBS     ?= 2
 
-.PHONY: all demo test paper bench deps clean install
+.PHONY: all demo test paper publish bench docs deps clean install uninstall sundials-opt FORCE
 BENCHBIN := $(BUILD)/bench_gallop
 all: $(GALLOP)
 
@@ -48,39 +73,103 @@ $(BUILD)/%.o: %.c
 $(BUILD)/libgallop.a: $(LIB_OBJ)
 	$(AR) rcs $@ $^
 
+# Version, commit and data directory: rebuilt only when one of them changes.
+$(BUILD)/version.stamp: FORCE
+	@mkdir -p $(BUILD); v='$(VERSION) $(GALLOP_GIT) $(DATADIR) $(SUNDIALS_DIR)'; \
+	  [ -f $@ ] && [ "$$(cat $@)" = "$$v" ] || echo "$$v" > $@
+$(BUILD)/src/cli/cli_version.o: $(BUILD)/version.stamp
+$(BUILD)/src/cli/cli_version.o: CFLAGS += -DGALLOP_VERSION='"$(VERSION)"' -DGALLOP_GIT='"$(GALLOP_GIT)"'
+$(BUILD)/src/model/model_read.o: $(BUILD)/version.stamp
+$(BUILD)/src/model/model_read.o: CFLAGS += -DGALLOP_DATADIR='"$(DATADIR)"'
+
 $(GALLOP): $(CLI_OBJ) $(BUILD)/libgallop.a
-	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS)
 
 $(TESTBIN): $(TEST_OBJ) $(BUILD)/libgallop.a
-	$(CC) $(CFLAGS) -o $@ $^ -lcriterion $(LDLIBS)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lcriterion $(LDLIBS)
 
+# The Criterion suite, then the command-line layer (tests/cli: the commands
+# of README.md and docs/cli.md, --help of every command, make install into a
+# DESTDIR), then docs/verification.md's generated figures.
 test: deps
 	$(MAKE) --no-print-directory $(GALLOP) $(TESTBIN)
-	$(TESTBIN) --jobs $(JOBS)
+	$(TESTBIN) --jobs $(JOBS) > $(BUILD)/test_output.txt 2>&1; rc=$$?; cat $(BUILD)/test_output.txt; exit $$rc
+	GALLOP=$(GALLOP) tests/cli/run.sh
+	$(MAKE) --no-print-directory docs
 
 demo: deps
 	$(MAKE) --no-print-directory $(GALLOP)
 	$(GALLOP) check models/benchmark/benchmark.cfg
-	$(GALLOP) static models/benchmark/benchmark.cfg --nodes results/benchmark_selfweight_nodes.csv
-	$(GALLOP) onset models/benchmark/S1.cfg --out results/onset_S1.csv
-	@echo "demo done: the full study (figures and tables in results/) is 'make paper', about 2 minutes"
+	$(GALLOP) static models/benchmark/benchmark.cfg --nodes $(OUT)/demo/benchmark_selfweight_nodes.csv
+	$(GALLOP) onset models/benchmark/S1.cfg --out $(OUT)/demo/onset_S1.csv
+	@echo "demo done (CSV in $(OUT)/demo): the full study is 'make paper' (several minutes, see docs/results.md)"
 
 $(BENCHBIN): bench/bench.c $(BUILD)/libgallop.a
 	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
 
 # Performance on one core (not part of the tests): bench/results.csv and the
 # table for docs/performance.md.
+# bench/results.csv is written to $(OUT)/bench (make publish copies it).
+# With sundials-opt/prefix built (make sundials-opt), the 600 s IDA run is
+# measured again, in the same make bench, with a second binary linked
+# against the optimized SUNDIALS, and the ratio is printed and recorded.
+SUNOPT      := $(CURDIR)/sundials-opt/prefix
+BENCHBINOPT := $(BUILD)/bench_gallop_sundials_opt
 bench: deps
 	$(MAKE) --no-print-directory $(BENCHBIN)
-	taskset -c 0 $(BENCHBIN) $(CURDIR)
+	@mkdir -p $(OUT)/bench
+	taskset -c 0 $(BENCHBIN) $(CURDIR) all $(OUT)/bench/results.csv
+	@if [ -f $(SUNOPT)/lib/libsundials_idas.so ]; then \
+	  $(MAKE) --no-print-directory $(BENCHBINOPT) && \
+	  scripts/bench_sundials_ratio.sh $(BENCHBIN) $(BENCHBINOPT) $(OUT)/bench/results.csv; \
+	else echo "bench: no optimized SUNDIALS (make sundials-opt): packaged library only"; fi
 
-# The paper's figures and tables, from nothing (scripts/paper.sh says what).
+$(BENCHBINOPT): bench/bench.c $(BUILD)/libgallop.a
+	$(CC) $(CFLAGS) -o $@ $^ -L$(SUNOPT)/lib -Wl,-rpath,$(SUNOPT)/lib $(LDLIBS)
+
+# Debian's SUNDIALS 6.4.1 source package, built with -O3 and KLU into
+# sundials-opt/prefix (git-ignored; scripts/sundials_opt.sh says how).
+sundials-opt:
+	scripts/sundials_opt.sh sundials-opt
+
+# The paper's figures and tables, from nothing, into $(OUT)/paper
+# (scripts/paper.sh says what); results/ is not touched.
 paper: deps
 	$(MAKE) --no-print-directory $(GALLOP)
-	GALLOP=$(GALLOP) scripts/paper.sh
+	GALLOP=$(GALLOP) PAPER_OUT=$(OUT)/paper scripts/paper.sh
 
-install: $(GALLOP)
-	install -D -m 755 $(GALLOP) $(DESTDIR)$(or $(PREFIX),/usr/local)/bin/gallop
+# Publish the last make paper / make bench into the tracked copies the docs
+# link (results/, bench/results.csv): on purpose only, then commit.
+publish:
+	@[ -d $(OUT)/paper ] || { echo "publish: run make paper first" >&2; exit 1; }
+	cp $(OUT)/paper/*.csv $(OUT)/paper/*.meta $(OUT)/paper/*.png $(OUT)/paper/*.gp results/ 2>/dev/null || true
+	@if [ -f $(OUT)/bench/results.csv ]; then cp $(OUT)/bench/results.csv bench/; fi
+	@echo "published into results/ (and bench/): review git diff, then commit"
+
+# docs/verification.md's generated block, from the test output (tests/cli).
+docs:
+	scripts/verification_numbers.sh $(BUILD)/test_output.txt docs/verification.md
+
+# Installs the binary, the man page written from the option tables, the
+# models and aerodynamic tables (share/gallop/models, with their relative
+# table paths intact) and the documentation.
+MANPAGE := $(BUILD)/gallop.1
+$(MANPAGE): $(GALLOP)
+	$(GALLOP) help --man > $@
+
+install: $(GALLOP) $(MANPAGE)
+	install -D -m 755 $(GALLOP) $(DESTDIR)$(PREFIX)/bin/gallop
+	install -D -m 644 $(MANPAGE) $(DESTDIR)$(PREFIX)/share/man/man1/gallop.1
+	for d in benchmark verification aero; do \
+	  install -d $(DESTDIR)$(DATADIR)/models/$$d && \
+	  install -m 644 $$(find models/$$d -maxdepth 1 -type f) $(DESTDIR)$(DATADIR)/models/$$d/ || exit 1; \
+	done
+	install -d $(DESTDIR)$(PREFIX)/share/doc/gallop
+	install -m 644 README.md docs/*.md $(DESTDIR)$(PREFIX)/share/doc/gallop/
+
+uninstall:
+	rm -f $(DESTDIR)$(PREFIX)/bin/gallop $(DESTDIR)$(PREFIX)/share/man/man1/gallop.1
+	rm -rf $(DESTDIR)$(DATADIR) $(DESTDIR)$(PREFIX)/share/doc/gallop
 
 clean:
 	rm -rf $(BUILD)

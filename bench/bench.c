@@ -36,9 +36,12 @@
  *                N = 64 ... 1024 elements (dense up to N = 256).
  *
  * An optional second argument selects sections by name (comma separated:
- * scaling, continuation, sweep, dynamics, jacobian, eigen; the CSV then
- * goes to /tmp/gallop_bench_partial.csv); the default runs all, writes
- * bench/results.csv and is what docs/performance.md reports.
+ * scaling, continuation, sweep, dynamics, jacobian, eigen, and ida600:
+ * the 600 s IDA run alone, not part of the default; the CSV then
+ * goes to /tmp/gallop_bench_partial.csv); the default (or "all") runs all,
+ * writes bench/results.csv and is what docs/performance.md reports.  A third
+ * argument names the CSV (make bench: out/bench/results.csv, published into
+ * bench/ by make publish).
  */
 #include <limits.h>
 #include <math.h>
@@ -506,6 +509,21 @@ static int want(const char *sel, const char *name)
   return 0;
 }
 
+/* The 600 s IDA run on the DAE alone (section ida600): what make bench
+ * times with the packaged and with the optimized SUNDIALS, back to back. */
+static void bench_ida600(const char *root)
+{
+  dyn_case dc;
+  if (dyn_case_init(&dc, root, 16, 10.0)) { dyn_case_free(&dc); return; }
+  dyn_row row;
+  memset(&row, 0, sizeof row);
+  dyn_case_run(&dc, &dyn_ida, 0.0, DYN_DURATION, 0, &row.r);
+  record_dyn("dyn_ida_dae_massless", 16, DYN_DURATION, &row.r);
+  fprintf(stderr, "bench: ida600 %6.0f s simulated: %ld steps, %.3f s wall\n", DYN_DURATION, row.r.stats.steps,
+          row.r.stats.wall_time);
+  dyn_case_free(&dc);
+}
+
 int main(int argc, char **argv)
 {
   /* the generated models live in /tmp and name the table by an absolute
@@ -513,8 +531,8 @@ int main(int argc, char **argv)
   char rootbuf[4096];
   const char *root = realpath(argc > 1 ? argv[1] : ".", rootbuf);
   if (!root) { perror("bench: repository root"); return 1; }
-  const char *sel = argc > 2 ? argv[2] : NULL;
-  const char *csv_path = sel ? "/tmp/gallop_bench_partial.csv" : "bench/results.csv";
+  const char *sel = argc > 2 && strcmp(argv[2], "all") ? argv[2] : NULL;
+  const char *csv_path = argc > 3 ? argv[3] : sel ? "/tmp/gallop_bench_partial.csv" : "bench/results.csv";
   csv = fopen(csv_path, "w");
   if (!csv) { perror(csv_path); return 1; }
   fprintf(csv, "benchmark,n_elements,metric,value,unit\n");
@@ -534,6 +552,7 @@ int main(int argc, char **argv)
   dyn_row dr[DYN_ROWS];
   memset(dr, 0, sizeof dr);
   if (want(sel, "dynamics")) bench_dynamics(root, dr);
+  if (sel && want(sel, "ida600")) bench_ida600(root);
   jac_row jr[3];
   memset(jr, 0, sizeof jr);
   if (want(sel, "jacobian")) bench_jacobian(root, jr);

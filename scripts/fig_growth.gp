@@ -1,12 +1,12 @@
 # Growth rate of the least stable oscillatory mode along the static branch,
 # S1-S3 (issue 4); a positive value is galloping (linear).
 set terminal pngcairo size 900,560 font ",11"
-set output "results/stability_growth_rate.png"
+set output "stability_growth_rate.png"
 set datafile separator ","
 set grid
 set key top right
 set xlabel "wind speed W (m/s)"
 set ylabel "largest growth rate of the oscillatory modes (1/s)"
 set title "Linear stability (representative U-ice coefficients, 16 elements)"
-plot for [s in "S1 S2 S3"] "results/stability_".s.".csv" u 1:2 w l lw 2 t s, \
+plot for [s in "S1 S2 S3"] "stability_".s.".csv" u 1:2 w l lw 2 t s, \
      0 w l lc "black" notitle

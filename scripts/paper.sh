@@ -1,38 +1,39 @@
 #!/usr/bin/env bash
-# paper.sh -- regenerate the paper's figures and tables in results/ from
-# nothing (called by `make paper`).  Each scenario is run on the paper's mesh
-# (16 beam elements) and on a refined one (64) to show what the mesh does.
+# paper.sh -- regenerate the paper's figures and tables from nothing (called
+# by `make paper`).  Each scenario is run on the paper's mesh (16 beam
+# elements) and on a refined one (64) to show what the mesh does.
+#
+# Everything goes to ONE directory, $PAPER_OUT (default out/paper, ignored by
+# git); `make publish` copies it into results/, the tracked copy docs/ links.
+# A new part: a block (or a sub-script called with "$out") that writes under
+# "$out" and uses "$tmp" for scratch files; gnuplot scripts are run in "$out"
+# and name their files without a directory.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 GALLOP=${GALLOP:-build/gallop}
-out=results
-tmp=results/tmp
+case $GALLOP in /*) ;; *) GALLOP=$PWD/$GALLOP ;; esac
+out=${PAPER_OUT:-out/paper}
+tmp=$out/tmp
 mkdir -p "$out" "$tmp"
 start=$(date +%s)
 say() { printf '[paper %4ds] %s\n' $(( $(date +%s) - start )) "$*" >&2; }
 
-# A copy of a scenario on N elements (aero elements N/2), table path absolute.
-refine() {  # scenario N -> path
-  local s=$1 n=$2 f="$tmp/${1}_$2.cfg"
-  sed -e "s/elements           = 16;/elements           = $n;/" \
-      -e "s/elements = 8;/elements = $((n / 2));/" \
-      -e "s#\"../aero/#\"$PWD/models/aero/#" "models/benchmark/$s.cfg" > "$f"
-  echo "$f"
-}
+# The options that put a scenario on N elements (aero elements N/2).
+mesh() { echo "--set cable.elements=$1 --set aero.elements=$(( $1 / 2 ))"; }
 
 for s in S1 S2 S3; do
   for n in 16 64; do
-    m=$(refine "$s" "$n")
     say "Figure 2: static continuation of $s on $n elements, W = 0..25 m/s"
-    "$GALLOP" static "$m" --wind-range 0:25:0.5 --out "$out/fig2_${s}_n$n.csv" > /dev/null
+    # shellcheck disable=SC2046
+    "$GALLOP" static "models/benchmark/$s.cfg" $(mesh "$n") --wind-range 0:25:0.5 --out "$out/fig2_${s}_n$n.csv" > /dev/null
   done
 done
 for s in S1 S3; do
   for n in 16 64; do
-    m=$(refine "$s" "$n")
     for w in 0 15; do
       say "Figure 3: twist along the span, $s on $n elements, W = $w m/s"
-      "$GALLOP" static "$m" --profile "$w" --out "$out/fig3_${s}_W${w}_n$n.csv" > /dev/null
+      # shellcheck disable=SC2046
+      "$GALLOP" static "models/benchmark/$s.cfg" $(mesh "$n") --profile "$w" --out "$out/fig3_${s}_W${w}_n$n.csv" > /dev/null
     done
   done
 done
@@ -65,16 +66,13 @@ sweep_one() {  # tag model range [extra options...]
     --out "$out/fig4_$tag.csv" --trajectory "$out/fig4_${tag}_traj.csv" > "$tmp/sweep_$tag.txt"
   say "Figure 4: $tag done ($(grep -c ',periodic$' "$out/fig4_$tag.csv") periodic, $(grep -c ',rest$' "$out/fig4_$tag.csv") at rest)"
 }
-worst_cfg="$tmp/S3_worst.cfg"
-sed -e "s/angle        = 0.0; /angle        = $S3_WORST_ANGLE;/" -e "s#\"../aero/#\"$PWD/models/aero/#" \
-    models/benchmark/S3.cfg > "$worst_cfg"
-grep -q "angle        = $S3_WORST_ANGLE;" "$worst_cfg" || { say "error: could not set the ice angle of S3"; exit 1; }
 say "linear onset of S3 at the ice angle $S3_WORST_ANGLE deg (NLopt)"
-"$GALLOP" onset "$worst_cfg" --wind-range 0:30 --out "$tmp/onset_S3_worst.csv" > "$tmp/onset_S3_worst.txt"
+"$GALLOP" onset models/benchmark/S3.cfg --set ice.angle=$S3_WORST_ANGLE --wind-range 0:30 \
+  --out "$tmp/onset_S3_worst.csv" > "$tmp/onset_S3_worst.txt"
 sweep_start=$(date +%s)
 sweep_one S1 models/benchmark/S1.cfg 0:25:1 &
 job1=$!
-( sweep_one S3_worst "$worst_cfg" 8:15:0.5 --t-max 1500
+( sweep_one S3_worst models/benchmark/S3.cfg 8:15:0.5 --set ice.angle=$S3_WORST_ANGLE --t-max 1500
   sweep_one S2 models/benchmark/S2.cfg 0:25:1
   sweep_one S3 models/benchmark/S3.cfg 0:25:1 ) &
 job2=$!
@@ -107,10 +105,9 @@ wait "$job2"
 } > "$out/fig4_comparison.csv"
 say "Figure 4 sweeps took $(( $(date +%s) - sweep_start )) s"
 say "drawing the figures (gnuplot)"
-gnuplot scripts/fig2.gp
-gnuplot scripts/fig3.gp
-gnuplot scripts/fig_growth.gp
-gnuplot scripts/fig4.gp
+for gp in fig2 fig3 fig_growth fig4; do
+  (cd "$out" && gnuplot "$OLDPWD/scripts/$gp.gp")
+done
 rm -rf "$tmp"
 say "done in $(( $(date +%s) - start )) s"
 echo "make paper took $(( $(date +%s) - start )) s"

@@ -20,6 +20,9 @@ void onset_options_default(onset_options *o)
   o->tol = 1e-3;
   o->first_only = 0;
   o->maxeval = 40;
+  o->on_sweep_point = NULL;
+  o->on_angle = NULL;
+  o->observer_ctx = NULL;
 }
 
 void onset_result_free(onset_result *res)
@@ -146,6 +149,7 @@ int onset_find(stability_ctx *c, const onset_options *o, onset_result *res)
     const double W = o->A + k * o->step;
     if (stability_at(c, W, &res->sweep[k], NULL)) return 1;
     res->nsweep = k + 1;
+    if (o->on_sweep_point) o->on_sweep_point(o->observer_ctx, W);
     if (k == 0) continue;
     const stability_point a = res->sweep[k - 1], b = res->sweep[k];
     if ((a.sigma > 0) == (b.sigma > 0)) continue;
@@ -216,6 +220,7 @@ static double angle_objective(unsigned n, const double *x, double *grad, void *d
   }
   onset_options o = *d->o;
   o.first_only = 1;
+  o.on_angle = NULL;
   onset_result res;
   double W = penalty;
   const int rc = onset_find(c, &o, &res);
@@ -228,6 +233,7 @@ static double angle_objective(unsigned n, const double *x, double *grad, void *d
   }
   onset_result_free(&res);
   stability_free(c);
+  if (d->o->on_angle) d->o->on_angle(d->o->observer_ctx, x[0], W < penalty ? W : NAN);
   if (W < penalty && (!d->found || W < d->best_W)) {
     d->found = 1;
     d->best_W = W;

@@ -52,6 +52,12 @@ typedef struct {
   double tol;          /* width of the final bracket, m/s (1e-3)            */
   int first_only;      /* stop at the first continuous onset               */
   int maxeval;         /* NLopt evaluations per bracket (40)                */
+  /* Optional observers (NULL: none), e.g. for a progress line: after each
+   * sweep point (W), and in onset_worst_ice_angle after each ice angle
+   * (its first onset speed, or NAN for none in the range). */
+  void (*on_sweep_point)(void *ctx, double W);
+  void (*on_angle)(void *ctx, double angle_deg, double onset_W);
+  void *observer_ctx;
 } onset_options;
 
 typedef struct {

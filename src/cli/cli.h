@@ -10,20 +10,25 @@
 
 #include "../analysis/modes.h"
 #include "../model/model.h"
+#include "cli_opts.h"
+#include "progress.h"
 
-int cmd_check(int argc, char **argv);
-int cmd_static(int argc, char **argv);
-int cmd_modes(int argc, char **argv);
-int cmd_stability(int argc, char **argv);
-int cmd_onset(int argc, char **argv);
-int cmd_run(int argc, char **argv);
-int cmd_compare(int argc, char **argv);
-int cmd_sweep(int argc, char **argv);
+/* The commands (each defined at the end of its cmd_NAME.c, listed in
+ * cli_commands.c; cli_opts.h says how to add one). */
+extern const cli_command cli_cmd_check, cli_cmd_static, cli_cmd_modes, cli_cmd_stability, cli_cmd_onset,
+  cli_cmd_run, cli_cmd_compare, cli_cmd_sweep;
 
-/* Remove every `--set KEY=VALUE` (and `--set=KEY=VALUE`) from argv, keeping
- * them for cli_read_model, so that every command takes them.  0, or 2 after
- * a usage message. */
-int cli_take_sets(int *argc, char **argv);
+/* Keep one `--set KEY=VALUE` override (the parser calls it, in argv order)
+ * for cli_read_model.  0, or 2 after a usage message. */
+int cli_add_set(const char *kv);
+
+/* Make sure path can be written before anything is computed: create its
+ * missing directories; 0, or 1 after a message naming the path (and cmd). */
+int cli_output_check(const char *cmd, const char *path);
+
+/* The version block of --version and of every .meta file: `name = value`
+ * lines for gallop (version, git commit) and the libraries in use. */
+void cli_versions(FILE *f);
 
 /* Read a model, with the --set overrides, or print the reader's message and
  * return NULL. */
@@ -32,6 +37,9 @@ gallop_model *cli_read_model(const char *path);
 /* Open FILE for CSV output and write FILE.meta recording the command line,
  * the model and the library versions.  NULL (with a message) on failure. */
 FILE *cli_csv_open(const char *path, const char *header, int argc, char **argv);
+
+/* Append `key = value` to path's .meta file (e.g. the units of the columns). */
+void cli_meta_add(const char *path, const char *key, const char *value);
 
 /* Parse a double / int option value or exit with a message naming it. */
 double cli_double(const char *opt, const char *val);
@@ -45,7 +53,8 @@ modes_method cli_eigensolver(const char *val);
  * and amp; 0, or 2 after a usage message naming cmd. */
 int cli_mode_amplitude(const char *cmd, const char *arg, char *name, size_t len, double *amp);
 
-/* Whether progress lines should be drawn (stderr is a terminal). */
+/* Whether progress lines should be drawn (stderr is a terminal); progress.h
+ * draws them. */
 int cli_progress_enabled(void);
 
 #endif

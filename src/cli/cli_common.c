@@ -7,36 +7,79 @@
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
+#include <sys/stat.h>
 #include <unistd.h>
-
-#include <sundials/sundials_version.h>
 
 /* The --set overrides of this invocation (argv strings, in order). */
 static const char **set_list;
-static int set_count;
+static int set_count, set_cap;
 
-int cli_take_sets(int *argc, char **argv)
+int cli_add_set(const char *kv)
 {
-  int out = 0;
-  set_list = malloc(sizeof *set_list * (size_t)(*argc > 0 ? *argc : 1));
-  if (!set_list) { fprintf(stderr, "gallop: out of memory\n"); return 1; }
-  set_count = 0;
-  for (int i = 0; i < *argc; i++) {
-    if (!strcmp(argv[i], "--set")) {
-      if (i + 1 >= *argc) {
-        fprintf(stderr, "gallop: option --set needs a value KEY=VALUE (e.g. --set ice.angle=30)\n");
-        return 2;
-      }
-      set_list[set_count++] = argv[++i];
-    } else if (!strncmp(argv[i], "--set=", 6)) {
-      set_list[set_count++] = argv[i] + 6;
-    } else {
-      argv[out++] = argv[i];
+  if (!strchr(kv, '=')) {
+    fprintf(stderr, "gallop: option --set needs KEY=VALUE (e.g. --set ice.angle=30), got '%s'\n", kv);
+    return 2;
+  }
+  if (set_count == set_cap) {
+    const int cap = set_cap ? 2 * set_cap : 8;
+    const char **l = realloc(set_list, sizeof *l * (size_t)cap);
+    if (!l) { fprintf(stderr, "gallop: out of memory\n"); return 2; }
+    set_list = l;
+    set_cap = cap;
+  }
+  char *copy = strdup(kv);   /* --ice-angle builds its string: keep one of our own */
+  if (!copy) { fprintf(stderr, "gallop: out of memory\n"); return 2; }
+  set_list[set_count++] = copy;
+  return 0;
+}
+
+/* mkdir -p of the directory part of path; 0, or -1 with errno set and the
+ * directory that failed in bad. */
+static int make_parents(const char *path, char *bad, size_t len)
+{
+  char dir[4096];
+  snprintf(dir, sizeof dir, "%s", path);
+  char *slash = strrchr(dir, '/');
+  if (!slash) return 0;
+  if (slash == dir) return 0;
+  *slash = '\0';
+  for (char *p = dir + 1; ; p++) {
+    if (*p == '/' || *p == '\0') {
+      const char c = *p;
+      *p = '\0';
+      if (mkdir(dir, 0777) && errno != EEXIST) { snprintf(bad, len, "%s", dir); return -1; }
+      *p = c;
+      if (!c) break;
     }
   }
-  argv[out] = NULL;
-  *argc = out;
+  return 0;
+}
+
+int cli_output_check(const char *cmd, const char *path)
+{
+  char dir[4096] = ".";
+  if (make_parents(path, dir, sizeof dir)) {
+    fprintf(stderr, "gallop %s: cannot write %s: cannot create the directory %s: %s\n", cmd, path, dir,
+            strerror(errno));
+    return 1;
+  }
+  const char *slash = strrchr(path, '/');
+  if (slash) snprintf(dir, sizeof dir, "%.*s", slash == path ? 1 : (int)(slash - path), path);
+  struct stat st;
+  if (stat(path, &st) == 0) {
+    if (S_ISDIR(st.st_mode)) {
+      fprintf(stderr, "gallop %s: cannot write %s: it is a directory\n", cmd, path);
+      return 1;
+    }
+    if (access(path, W_OK)) {
+      fprintf(stderr, "gallop %s: cannot write %s: %s\n", cmd, path, strerror(errno));
+      return 1;
+    }
+  }
+  if (access(dir, W_OK | X_OK)) {
+    fprintf(stderr, "gallop %s: cannot write %s: directory %s: %s\n", cmd, path, dir, strerror(errno));
+    return 1;
+  }
   return 0;
 }
 
@@ -60,11 +103,6 @@ FILE *cli_csv_open(const char *path, const char *header, int argc, char **argv)
   snprintf(meta, sizeof meta, "%s.meta", path);
   FILE *g = fopen(meta, "w");
   if (g) {
-    char ver[64] = "?";
-    SUNDIALSGetVersion(ver, sizeof ver);
-    time_t now = time(NULL);
-    char when[64];
-    strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", gmtime(&now));
     fprintf(g, "file = %s\ncommand =", path);
     for (int i = 0; i < argc; i++) fprintf(g, " %s", argv[i]);
     fprintf(g, "\n");
@@ -73,10 +111,20 @@ FILE *cli_csv_open(const char *path, const char *header, int argc, char **argv)
       for (int i = 0; i < set_count; i++) fprintf(g, " --set %s", set_list[i]);
       fprintf(g, "\n");
     }
-    fprintf(g, "written = %s\nsundials = %s\n", when, ver);
+    cli_versions(g);   /* no time stamp: the same run gives the same file */
     fclose(g);
   }
   return f;
+}
+
+void cli_meta_add(const char *path, const char *key, const char *value)
+{
+  char meta[4096];
+  snprintf(meta, sizeof meta, "%s.meta", path);
+  FILE *g = fopen(meta, "a");
+  if (!g) return;
+  fprintf(g, "%s = %s\n", key, value);
+  fclose(g);
 }
 
 modes_method cli_eigensolver(const char *val)
@@ -129,7 +177,3 @@ int cli_mode_amplitude(const char *cmd, const char *arg, char *name, size_t len,
   return 0;
 }
 
-int cli_progress_enabled(void)
-{
-  return isatty(STDERR_FILENO);
-}

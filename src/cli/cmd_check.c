@@ -10,13 +10,15 @@
 #include "../system/system.h"
 #include "cli.h"
 
-int cmd_check(int argc, char **argv)
+typedef struct { int unused; } check_args;
+static const cli_option check_opts[] = { CLI_END };
+
+static int cmd_check(int argc, char **argv)
 {
-  if (argc != 3) {
-    fprintf(stderr, "usage: gallop check MODEL\n");
-    return 2;
-  }
-  gallop_model *m = cli_read_model(argv[2]);
+  check_args a = { 0 };
+  const char *model;
+  CLI_PARSE(&cli_cmd_check, argc, argv, &a, &model);
+  gallop_model *m = cli_read_model(model);
   if (!m) return 1;
   char err[512];
   gallop_system *s = system_create(m, err, sizeof err);
@@ -73,3 +75,11 @@ int cmd_check(int argc, char **argv)
   model_free(m);
   return 0;
 }
+
+const cli_command cli_cmd_check = {
+  "check", "MODEL", "validate a model file and print what it implies",
+  "Reads and validates the model and prints nodes, elements, free DOFs, Jacobian\n"
+  "non-zeros, reference length and mass; for a cable also H, sag, Irvine's lambda^2\n"
+  "and the first Irvine frequencies of each family.\n",
+  check_opts, cmd_check
+};

@@ -16,13 +16,19 @@
  *   Reference: IDA at rtol = (tightest value) / 100, atol the same way.
  *   Errors (m): at the quarter-span station, max over y and z of
  *     err_end = |h(T) - h_ref(T)|,  err_max = max over the output rows.
- *   CSV (FILE, default results/compare.csv):
+ *   CSV (FILE, default compare.csv in the current directory):
  *     integrator,rtol,atol,completed,err_end,err_max,steps,rhs_evals,
- *     jac_evals,newton_iters,nonlin_conv_fails,err_test_fails,wall_time
+ *     jac_evals,newton_iters,nonlin_conv_fails,err_test_fails,wall_time,
+ *     note,model,wind_speed,rotary_inertia,duration
+ *   -- the last five carry the case on every row (units in FILE.meta); an
+ *   integrator that cannot integrate the equations gets one row with
+ *   completed = skipped and the reason in note.
  *   Figure: FILE with .png in place of .csv, err_max against wall time
- *   (work-precision), drawn by gnuplot from FILE.gp.
+ *   (work-precision), each point labelled by its rtol, the case in the
+ *   title, drawn by gnuplot from FILE.gp.
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -33,21 +39,41 @@
 
 #define MAX_TOLS 16
 
-static const char compare_usage[] =
-  "usage: gallop compare MODEL --wind W --duration T [--tolerances 1e-3,1e-4,...]\n"
-  "                      [--integrators ida,cvode,arkode] [--rotary-inertia J]\n"
-  "                      [--perturb MODE:AMP] [--output-step DT] [--atol-scale S]\n"
-  "                      [--repeat N] [--max-order K] [--out FILE]\n";
+typedef struct {
+  const char *out, *tolerances, *integrators, *perturb;
+  double W, J, duration, output_step, atol_scale;
+  int repeat, max_order;
+} compare_args;
+
+static const cli_option compare_opts[] = {
+  { "--wind", "W", CLI_DOUBLE, offsetof(compare_args, W), 0, "wind speed, m/s (default: the model's wind.speed)" },
+  { "--duration", "T", CLI_DOUBLE, offsetof(compare_args, duration), 0, "simulated time, s (required)" },
+  { "--tolerances", "LIST", CLI_STRING, offsetof(compare_args, tolerances), 0, "rtol values (default 1e-3,1e-4,1e-5,1e-6)" },
+  { "--integrators", "LIST", CLI_STRING, offsetof(compare_args, integrators), 0, "default ida,cvode,arkode" },
+  { "--atol-scale", "S", CLI_DOUBLE, offsetof(compare_args, atol_scale), 0, "atol = rtol * S (default 1e-2)" },
+  { "--repeat", "N", CLI_INT, offsetof(compare_args, repeat), 0, "run each case N times, keep the fastest wall time" },
+  { "--rotary-inertia", "J", CLI_DOUBLE, offsetof(compare_args, J), 0,
+    "kg m^2/m, as for run (J = 0: the DAE, which only IDA integrates)" },
+  { "--perturb", "MODE:AMP", CLI_STRING, offsetof(compare_args, perturb), 0, "as for run" },
+  { "--output-step", "DT", CLI_DOUBLE, offsetof(compare_args, output_step), 0, "as for run (default 0.05)" },
+  { "--max-order", "K", CLI_INT, offsetof(compare_args, max_order), 0, "as for run" },
+  { "--out", "FILE", CLI_STRING, offsetof(compare_args, out), CLI_OUTPUT,
+    "the CSV (default compare.csv in the current directory); the figure is\n"
+    "FILE with .png for .csv, drawn by gnuplot from FILE.gp" },
+  CLI_END
+};
 
 typedef struct {
   dyn_stations st;
   long n, cap;
   double *h;                /* 2 per row: y_quarter, z_quarter */
+  progress *pr;             /* the progress line: runs done + this run's t / duration */
+  double done, duration;
+  const char *what;
 } qhist;
 
 static int qrecord(void *ctx, double t, const double *y)
 {
-  (void)t;
   qhist *q = ctx;
   if (q->n == q->cap) {
     q->cap = q->cap ? 2 * q->cap : 4096;
@@ -60,6 +86,7 @@ static int qrecord(void *ctx, double t, const double *y)
   q->h[2 * q->n] = v[0];
   q->h[2 * q->n + 1] = v[1];
   q->n++;
+  if (q->pr) progress_update(q->pr, q->done + t / q->duration, "%s", q->what);
   return 0;
 }
 
@@ -80,16 +107,20 @@ static int one_run(const dyn_integrator_type *T, gallop_system *s, double W, dou
   return rc;
 }
 
-static int write_figure(const char *csv)
+/* The work-precision figure: err_max against wall time, each point labelled
+ * by its rtol, the case in the title, and what integrates which equations. */
+static int write_figure(const char *csv, const char *model, double W, double J, double duration)
 {
-  char svg[1024], gp[1024];
+  char png[1024], gp[1024];
   const size_t l = strlen(csv);
-  if (l < 4 || l + 8 > sizeof svg) return 1;
-  if (!strcmp(csv + l - 4, ".csv")) snprintf(svg, sizeof svg, "%.*s.png", (int)(l - 4), csv);
-  else snprintf(svg, sizeof svg, "%s.png", csv);
+  if (l < 4 || l + 8 > sizeof png) return 1;
+  if (!strcmp(csv + l - 4, ".csv")) snprintf(png, sizeof png, "%.*s.png", (int)(l - 4), csv);
+  else snprintf(png, sizeof png, "%s.png", csv);
   snprintf(gp, sizeof gp, "%s.gp", csv);
   FILE *g = fopen(gp, "w");
   if (!g) return 1;
+  const char *base = strrchr(model, '/');
+  base = base ? base + 1 : model;
   fprintf(g,
           "# work-precision figure of gallop compare (gnuplot %s)\n"
           "set terminal pngcairo size 900,650 font 'Sans,12'\n"
@@ -97,50 +128,48 @@ static int write_figure(const char *csv)
           "set datafile separator ','\n"
           "set logscale xy\n"
           "set format y '10^{%%L}'\n"
+          "set title \"%s, W = %g m/s, J = %g kg m^2/m (%s), %g s simulated\\n"
+          "%s\" noenhanced\n"
           "set xlabel 'wall time (s)'\n"
           "set ylabel 'max error of the quarter-span history (m)'\n"
           "set key top right\n"
           "set grid\n"
-          "plot for [I in 'ida cvode arkode'] '%s' using "
-          "(strcol(1) eq I && strcol(4) eq 'yes' ? $13 : 1/0):6 with linespoints lw 2 title I\n",
-          gp, svg, csv);
+          "sel(i) = (strcol(1) eq i && strcol(4) eq 'yes')\n"
+          "plot for [I in 'ida cvode arkode'] '%s' using (sel(I) ? $13 : 1/0):6 with linespoints lw 2 title I, \\\n"
+          "     for [I in 'ida cvode arkode'] '%s' using (sel(I) ? $13 : 1/0):6:(sprintf('rtol %%.0e', $2)) "
+          "with labels offset char 1,0.6 left font 'Sans,9' notitle\n",
+          gp, png, base, W, J, J > 0 ? "ODE form, every integrator" : "the paper's DAE", duration,
+          J > 0 ? "only IDA integrates the paper's DAE (J = 0); here all integrate the rotary-inertia ODE"
+                : "only IDA integrates the paper's DAE of massless rotations; cvode and arkode need J > 0",
+          csv, csv);
   fclose(g);
   char cmd[2200];
   snprintf(cmd, sizeof cmd, "gnuplot '%s' 2>/dev/null", gp);
   const int rc = system(cmd);
-  if (rc == 0) printf("figure = %s\n", svg);
+  if (rc == 0) printf("figure = %s\n", png);
   else fprintf(stderr, "gallop compare: gnuplot failed (script %s)\n", gp);
   return rc != 0;
 }
 
-int cmd_compare(int argc, char **argv)
+static int cmd_compare(int argc, char **argv)
 {
-  const char *model_path = NULL, *out = "results/compare.csv", *tols_arg = "1e-3,1e-4,1e-5,1e-6",
-             *integrators = "ida,cvode,arkode", *perturb = NULL;
-  double W = NAN, J = NAN, duration = NAN, output_step = 0.05, atol_scale = 1e-2;
-  int repeat = 1, max_order = 0;
-  for (int i = 2; i < argc; i++) {
-    const char *val = i + 1 < argc ? argv[i + 1] : NULL;
-    if (!strcmp(argv[i], "--out") && val) { out = val; i++; }
-    else if (!strcmp(argv[i], "--wind")) { W = cli_double("--wind", val); i++; }
-    else if (!strcmp(argv[i], "--duration")) { duration = cli_double("--duration", val); i++; }
-    else if (!strcmp(argv[i], "--tolerances") && val) { tols_arg = val; i++; }
-    else if (!strcmp(argv[i], "--integrators") && val) { integrators = val; i++; }
-    else if (!strcmp(argv[i], "--rotary-inertia")) { J = cli_double("--rotary-inertia", val); i++; }
-    else if (!strcmp(argv[i], "--output-step")) { output_step = cli_double("--output-step", val); i++; }
-    else if (!strcmp(argv[i], "--atol-scale")) { atol_scale = cli_double("--atol-scale", val); i++; }
-    else if (!strcmp(argv[i], "--repeat")) { repeat = cli_int("--repeat", val); i++; }
-    else if (!strcmp(argv[i], "--max-order")) { max_order = cli_int("--max-order", val); i++; }
-    else if (!strcmp(argv[i], "--perturb") && val) { perturb = val; i++; }
-    else if (argv[i][0] == '-') { fprintf(stderr, "gallop compare: unknown option '%s'\n%s", argv[i], compare_usage); return 2; }
-    else if (!model_path) model_path = argv[i];
-    else { fprintf(stderr, "gallop compare: unexpected argument '%s'\n", argv[i]); return 2; }
-  }
-  if (!model_path || isnan(duration) || !(duration > 0.0) || !(output_step > 0.0) || !(atol_scale > 0.0) ||
-      repeat < 1) {
-    fputs(compare_usage, stderr);
+  compare_args args = { NULL, "1e-3,1e-4,1e-5,1e-6", "ida,cvode,arkode", NULL, NAN, NAN, NAN, 0.05, 1e-2, 1, 0 };
+  const char *model_path;
+  CLI_PARSE(&cli_cmd_compare, argc, argv, &args, &model_path);
+  const char *out = args.out ? args.out : "compare.csv", *tols_arg = args.tolerances,
+             *integrators = args.integrators, *perturb = args.perturb;
+  double W = args.W, J = args.J;
+  const double duration = args.duration, output_step = args.output_step, atol_scale = args.atol_scale;
+  const int repeat = args.repeat, max_order = args.max_order;
+  if (isnan(duration)) {
+    fprintf(stderr, "gallop compare: --duration is required (usage: gallop compare %s)\n", cli_cmd_compare.synopsis);
     return 2;
   }
+  if (!(duration > 0.0) || !(output_step > 0.0) || !(atol_scale > 0.0) || repeat < 1) {
+    fprintf(stderr, "gallop compare: --duration, --output-step and --atol-scale must be > 0, --repeat >= 1\n");
+    return 2;
+  }
+  if (!args.out && cli_output_check("compare", out)) return 1;
   double tols[MAX_TOLS];
   int ntol = 0;
   {
@@ -153,7 +182,7 @@ int cmd_compare(int argc, char **argv)
       ntol++;
     }
   }
-  if (!ntol) { fputs(compare_usage, stderr); return 2; }
+  if (!ntol) { fprintf(stderr, "gallop compare: --tolerances is empty\n"); return 2; }
   const dyn_integrator_type *Ts[3];
   int nT = 0;
   {
@@ -232,8 +261,17 @@ int cmd_compare(int argc, char **argv)
   if (max_order > 0) printf("max_order = %d (ida, cvode and the reference; arkode ignores it)\n", max_order);
   printf("reference = ida, rtol %.3g, atol %.3g\n", o.rtol, o.atol);
   fflush(stdout);
+  int nruns = 1;
+  for (int a = 0; a < nT; a++) nruns += Ts[a]->needs_ode && !(J > 0.0) ? 0 : ntol * repeat;
+  progress pr;
+  progress_start(&pr, "gallop compare", nruns);
+  ref.pr = h.pr = &pr;
+  ref.duration = h.duration = duration;
+  ref.what = "the reference run (ida)";
   dyn_result res;
-  if (one_run(&dyn_ida, s, W, J, c->q, dq, qd, &o, &ref, &res)) {
+  const int refrc = one_run(&dyn_ida, s, W, J, c->q, dq, qd, &o, &ref, &res);
+  progress_end(&pr);
+  if (refrc) {
     fprintf(stderr, "gallop compare: the reference run failed: %s\n", res.message);
     status = 1;
     goto done;
@@ -242,19 +280,32 @@ int cmd_compare(int argc, char **argv)
   printf("reference_wall_time = %.3f s\n", res.stats.wall_time);
 
   f = cli_csv_open(out, "integrator,rtol,atol,completed,err_end,err_max,steps,rhs_evals,jac_evals,"
-                   "newton_iters,nonlin_conv_fails,err_test_fails,wall_time", argc, argv);
+                   "newton_iters,nonlin_conv_fails,err_test_fails,wall_time,note,model,wind_speed,rotary_inertia,"
+                   "duration", argc, argv);
   if (!f) { status = 1; goto done; }
+  cli_meta_add(out, "units", "err_end m, err_max m, wall_time s, wind_speed m/s, rotary_inertia kg m^2/m, duration s");
+  char casecols[1200];
+  snprintf(casecols, sizeof casecols, "%s,%.17g,%.17g,%.17g", m->path, W, J > 0.0 ? J : 0.0, duration);
+  double done_runs = 1;
   for (int a = 0; a < nT; a++) {
     if (Ts[a]->needs_ode && !(J > 0.0)) {
-      printf("%s = skipped (needs rotary inertia)\n", Ts[a]->name);
+      printf("%s = skipped (needs rotary inertia: only IDA integrates the DAE of massless rotations)\n",
+             Ts[a]->name);
+      fprintf(f, "%s,,,skipped,,,,,,,,,,needs rotary inertia (only IDA integrates the DAE of massless rotations),%s\n",
+              Ts[a]->name, casecols);
       continue;
     }
     for (int b = 0; b < ntol; b++) {
       o.rtol = tols[b];
       o.atol = tols[b] * atol_scale;
+      char what[64];
+      snprintf(what, sizeof what, "%s rtol %.0e", Ts[a]->name, o.rtol);
+      h.what = what;
+      h.done = done_runs++;
       int rc = one_run(Ts[a], s, W, J, c->q, dq, qd, &o, &h, &res);
       for (int r = 1; r < repeat && !rc; r++) {   /* the same run again: keep the fastest */
         dyn_result again;
+        h.done = done_runs++;
         rc = one_run(Ts[a], s, W, J, c->q, dq, qd, &o, &h, &again);
         if (again.stats.wall_time < res.stats.wall_time) res.stats.wall_time = again.stats.wall_time;
       }
@@ -264,10 +315,12 @@ int cmd_compare(int argc, char **argv)
         for (int k = 0; k < 2; k++) emax = fmax(emax, fabs(h.h[2 * r + k] - ref.h[2 * r + k]));
       if (!rc && h.n == ref.n)
         eend = fmax(fabs(h.h[2 * (n - 1)] - ref.h[2 * (n - 1)]), fabs(h.h[2 * (n - 1) + 1] - ref.h[2 * (n - 1) + 1]));
+      progress_end(&pr);
       if (rc) fprintf(stderr, "gallop compare: %s\n", res.message);
-      fprintf(f, "%s,%.3g,%.3g,%s,%.6e,%.6e,%ld,%ld,%ld,%ld,%ld,%ld,%.6f\n", Ts[a]->name, o.rtol, o.atol,
+      fprintf(f, "%s,%.3g,%.3g,%s,%.6e,%.6e,%ld,%ld,%ld,%ld,%ld,%ld,%.6f,%s,%s\n", Ts[a]->name, o.rtol, o.atol,
               rc ? "no" : "yes", eend, emax, res.stats.steps, res.stats.rhs_evals, res.stats.jac_evals,
-              res.stats.newton_iters, res.stats.nonlin_conv_fails, res.stats.err_test_fails, res.stats.wall_time);
+              res.stats.newton_iters, res.stats.nonlin_conv_fails, res.stats.err_test_fails, res.stats.wall_time,
+              rc ? "failed" : "", casecols);
       fflush(f);
       printf("%s_rtol_%.0e = err_end %.3e m, err_max %.3e m, steps %ld, evaluations %ld, jacobians %ld, "
              "newton %ld, nonlinear_fails %ld, error_test_fails %ld, wall %.3f s%s\n",
@@ -279,7 +332,7 @@ int cmd_compare(int argc, char **argv)
   }
   if (fclose(f)) status = 1;
   f = NULL;
-  if (!status) write_figure(out);
+  if (!status) write_figure(out, m->path, W, J > 0.0 ? J : 0.0, duration);
 
 done:
   if (f) fclose(f);
@@ -291,3 +344,13 @@ done:
   model_free(m);
   return status;
 }
+
+const cli_command cli_cmd_compare = {
+  "compare", "MODEL --duration T [options]",
+  "every integrator and tolerance against a reference (IDA, 100 times tighter)",
+  "Errors, solver statistics, a CSV and a work-precision figure (FILE.png), each\n"
+  "point labelled by its rtol. With J = 0 the equations are the paper's DAE of\n"
+  "massless rotations, which only IDA integrates: cvode and arkode get a skipped\n"
+  "row with the reason (docs/integrators.md).\n",
+  compare_opts, cmd_compare
+};

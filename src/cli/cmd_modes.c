@@ -11,6 +11,7 @@
  * frequency of the same name for a `cable` model, in still air).
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -39,25 +40,37 @@ static double irvine_hz(const gallop_model *m, const char *name)
   return NAN;
 }
 
-int cmd_modes(int argc, char **argv)
+typedef struct {
+  const char *out, *eigensolver;
+  double W;
+  int count, undamped;
+} modes_args;
+
+#define EIGENSOLVER_HELP \
+  "auto (default: LAPACK dggev, every mode, up to 1000\n" \
+  "unknowns; ARPACK shift-invert Arnoldi, the ~15 lowest modes, above), dense, arnoldi"
+
+static const cli_option modes_opts[] = {
+  { "--wind", "W", CLI_DOUBLE, offsetof(modes_args, W), 0, "wind speed, m/s (default: the model's wind.speed)" },
+  { "--count", "N", CLI_INT, offsetof(modes_args, count), 0, "modes reported (default 12)" },
+  { "--undamped", NULL, CLI_FLAG, offsetof(modes_args, undamped), 0, "the undamped pencil (K, M) only" },
+  { "--eigensolver", "auto|dense|arnoldi", CLI_STRING, offsetof(modes_args, eigensolver), 0, EIGENSOLVER_HELP },
+  { "--out", "FILE", CLI_STRING, offsetof(modes_args, out), CLI_OUTPUT,
+    "write index,frequency_hz,damping_ratio,growth_rate,type (required)" },
+  CLI_END
+};
+
+static int cmd_modes(int argc, char **argv)
 {
-  const char *model_path = NULL, *out = NULL;
-  double W = NAN;
-  int count = 12, undamped = 0;
-  modes_method method = MODES_AUTO;
-  for (int i = 2; i < argc; i++) {
-    if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
-    else if (!strcmp(argv[i], "--wind")) { W = cli_double("--wind", i + 1 < argc ? argv[i + 1] : NULL); i++; }
-    else if (!strcmp(argv[i], "--count")) { count = cli_int("--count", i + 1 < argc ? argv[i + 1] : NULL); i++; }
-    else if (!strcmp(argv[i], "--undamped")) undamped = 1;
-    else if (!strcmp(argv[i], "--eigensolver")) { method = cli_eigensolver(i + 1 < argc ? argv[i + 1] : NULL); i++; }
-    else if (argv[i][0] == '-') { fprintf(stderr, "gallop modes: unknown option '%s'\n", argv[i]); return 2; }
-    else if (!model_path) model_path = argv[i];
-    else { fprintf(stderr, "gallop modes: unexpected argument '%s'\n", argv[i]); return 2; }
-  }
-  if (!model_path || !out) {
-    fprintf(stderr, "usage: gallop modes MODEL [--wind W] [--count N] [--undamped] "
-                    "[--eigensolver auto|dense|arnoldi] --out FILE\n");
+  modes_args a = { NULL, "auto", NAN, 12, 0 };
+  const char *model_path;
+  CLI_PARSE(&cli_cmd_modes, argc, argv, &a, &model_path);
+  const char *out = a.out;
+  double W = a.W;
+  const int count = a.count, undamped = a.undamped;
+  const modes_method method = cli_eigensolver(a.eigensolver);
+  if (!out) {
+    fprintf(stderr, "gallop modes: --out FILE is required (usage: gallop modes %s)\n", cli_cmd_modes.synopsis);
     return 2;
   }
   gallop_model *m = cli_read_model(model_path);
@@ -117,3 +130,8 @@ int cmd_modes(int argc, char **argv)
   model_free(m);
   return status;
 }
+
+const cli_command cli_cmd_modes = {
+  "modes", "MODEL --out FILE [options]", "modes of the linearization at the static equilibrium at W",
+  "", modes_opts, cmd_modes
+};

@@ -20,6 +20,7 @@
  * for the DAE, a Newton solve of the rotational rows for the ODE).
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -28,18 +29,39 @@
 #include "../analysis/stability.h"
 #include "cli.h"
 
-static const char run_usage[] =
-  "usage: gallop run MODEL --wind W --duration T [--integrator ida|cvode|arkode]\n"
-  "                  [--rtol R] [--atol A] [--output-step DT] [--perturb MODE:AMP]\n"
-  "                  [--rotary-inertia J] [--max-step H] [--max-steps N] [--max-order K]\n"
-  "                  --out FILE\n";
+typedef struct {
+  const char *out, *integrator, *perturb;
+  double W, J, duration, rtol, atol, output_step, max_step;
+  int max_steps, max_order;
+} run_args;
+
+static const cli_option run_opts[] = {
+  { "--wind", "W", CLI_DOUBLE, offsetof(run_args, W), 0, "wind speed, m/s (default: the model's wind.speed)" },
+  { "--duration", "T", CLI_DOUBLE, offsetof(run_args, duration), 0, "simulated time, s (required)" },
+  { "--out", "FILE", CLI_STRING, offsetof(run_args, out), CLI_OUTPUT,
+    "CSV t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg (required)" },
+  { "--integrator", "NAME", CLI_STRING, offsetof(run_args, integrator), 0,
+    "ida (default; DAE or ODE), cvode, arkode (ODE only: need rotary inertia)" },
+  { "--rtol", "R", CLI_DOUBLE, offsetof(run_args, rtol), 0, "relative tolerance (default 1e-6)" },
+  { "--atol", "A", CLI_DOUBLE, offsetof(run_args, atol), 0, "absolute tolerance, every component (default 1e-8)" },
+  { "--output-step", "DT", CLI_DOUBLE, offsetof(run_args, output_step), 0, "s between rows (default 0.05)" },
+  { "--perturb", "MODE:AMP", CLI_STRING, offsetof(run_args, perturb), 0,
+    "start displaced along a mode, AMP m at its largest translation\n(default: the least stable mode, 0.01)" },
+  { "--rotary-inertia", "J", CLI_DOUBLE, offsetof(run_args, J), 0,
+    "kg m^2/m, overrides section.rotary_inertia (J > 0: the ODE form)" },
+  { "--max-step", "H", CLI_DOUBLE, offsetof(run_args, max_step), 0, "largest internal step, s (default no limit)" },
+  { "--max-steps", "N", CLI_INT, offsetof(run_args, max_steps), 0,
+    "internal steps allowed per output step (default 100000)" },
+  { "--max-order", "K", CLI_INT, offsetof(run_args, max_order), 0, "BDF order limit of ida and cvode (default 5)" },
+  CLI_END
+};
 
 typedef struct {
   FILE *f;
   dyn_stations st;
   double maxabs[5];
-  double duration, t_wall0, t_last_progress;
-  int progress, drawn;
+  double duration;
+  progress pr;
 } run_output;
 
 static int run_row(void *ctx, double t, const double *y)
@@ -50,44 +72,31 @@ static int run_row(void *ctx, double t, const double *y)
   fprintf(ro->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t, h[0], h[1], h[2], h[3], h[4]);
   fflush(ro->f);
   for (int k = 0; k < 5; k++) ro->maxabs[k] = fmax(ro->maxabs[k], fabs(h[k]));
-  if (ro->progress) {
-    const double now = dyn_clock();
-    if (now - ro->t_wall0 > 2.0 && now - ro->t_last_progress > 0.5) {
-      fprintf(stderr, "\rgallop run: t = %.2f of %.2f s (%3.0f %%), %.1f s elapsed", t, ro->duration,
-              100.0 * t / ro->duration, now - ro->t_wall0);
-      ro->t_last_progress = now;
-      ro->drawn = 1;
-    }
-  }
+  progress_update(&ro->pr, t, "t = %.2f of %.2f s", t, ro->duration);
   return 0;
 }
 
-int cmd_run(int argc, char **argv)
+static int cmd_run(int argc, char **argv)
 {
-  const char *model_path = NULL, *out = NULL, *integrator = "ida", *perturb = NULL;
-  double W = NAN, J = NAN;
   dyn_options o;
   dyn_options_default(&o);
-  o.duration = NAN;
-  for (int i = 2; i < argc; i++) {
-    const char *val = i + 1 < argc ? argv[i + 1] : NULL;
-    if (!strcmp(argv[i], "--out") && val) { out = val; i++; }
-    else if (!strcmp(argv[i], "--wind")) { W = cli_double("--wind", val); i++; }
-    else if (!strcmp(argv[i], "--duration")) { o.duration = cli_double("--duration", val); i++; }
-    else if (!strcmp(argv[i], "--integrator") && val) { integrator = val; i++; }
-    else if (!strcmp(argv[i], "--rtol")) { o.rtol = cli_double("--rtol", val); i++; }
-    else if (!strcmp(argv[i], "--atol")) { o.atol = cli_double("--atol", val); i++; }
-    else if (!strcmp(argv[i], "--output-step")) { o.output_step = cli_double("--output-step", val); i++; }
-    else if (!strcmp(argv[i], "--max-step")) { o.max_step = cli_double("--max-step", val); i++; }
-    else if (!strcmp(argv[i], "--max-steps")) { o.max_steps = cli_int("--max-steps", val); i++; }
-    else if (!strcmp(argv[i], "--max-order")) { o.max_order = cli_int("--max-order", val); i++; }
-    else if (!strcmp(argv[i], "--rotary-inertia")) { J = cli_double("--rotary-inertia", val); i++; }
-    else if (!strcmp(argv[i], "--perturb") && val) { perturb = val; i++; }
-    else if (argv[i][0] == '-') { fprintf(stderr, "gallop run: unknown option '%s'\n%s", argv[i], run_usage); return 2; }
-    else if (!model_path) model_path = argv[i];
-    else { fprintf(stderr, "gallop run: unexpected argument '%s'\n", argv[i]); return 2; }
+  run_args a = { NULL, "ida", NULL, NAN, NAN, NAN, o.rtol, o.atol, o.output_step, o.max_step, (int)o.max_steps,
+                 o.max_order };
+  const char *model_path;
+  CLI_PARSE(&cli_cmd_run, argc, argv, &a, &model_path);
+  const char *out = a.out, *integrator = a.integrator, *perturb = a.perturb;
+  double W = a.W, J = a.J;
+  o.duration = a.duration;
+  o.rtol = a.rtol;
+  o.atol = a.atol;
+  o.output_step = a.output_step;
+  o.max_step = a.max_step;
+  o.max_steps = a.max_steps;
+  o.max_order = a.max_order;
+  if (!out || isnan(o.duration)) {
+    fprintf(stderr, "gallop run: --duration and --out are required (usage: gallop run %s)\n", cli_cmd_run.synopsis);
+    return 2;
   }
-  if (!model_path || !out || isnan(o.duration)) { fputs(run_usage, stderr); return 2; }
   if (!(o.duration > 0.0) || !(o.output_step > 0.0) || !(o.rtol > 0.0) || !(o.atol > 0.0)) {
     fprintf(stderr, "gallop run: --duration, --output-step, --rtol and --atol must be > 0\n");
     return 2;
@@ -185,8 +194,6 @@ int cmd_run(int argc, char **argv)
   ro.f = f;
   dyn_stations_init(&ro.st, s, c->q);
   ro.duration = o.duration;
-  ro.progress = cli_progress_enabled();
-  ro.t_wall0 = dyn_clock();
   printf("stations = node %d (quarter span), node %d (midspan)\n", ro.st.quarter, ro.st.mid);
   printf("static_twist_mid = %.6f deg\n", ro.st.twist0_deg);
   printf("rtol = %.3g\n", o.rtol);
@@ -197,8 +204,9 @@ int cmd_run(int argc, char **argv)
   fflush(stdout);
 
   dyn_result res;
+  progress_start(&ro.pr, "gallop run", o.duration);
   const int rc = dyn_run(T, &p, &o, run_row, &ro, &res);
-  if (ro.drawn) fputc('\n', stderr);
+  progress_end(&ro.pr);
   if (rc) {
     fprintf(stderr, "gallop run: %s\n", res.message);
     status = 1;
@@ -233,3 +241,11 @@ done:
   model_free(m);
   return status;
 }
+
+const cli_command cli_cmd_run = {
+  "run", "MODEL --wind W --duration T --out FILE [options]",
+  "time integration from the static equilibrium at W plus a mode-shaped perturbation",
+  "CSV: displacements (m) in the chord frame at l/4 and l/2 and the midspan twist\n"
+  "(deg), measured from the static equilibrium at W (docs/integrators.md).\n",
+  run_opts, cmd_run
+};

@@ -4,6 +4,7 @@
  *   CSV: wind_speed,max_growth_rate,frequency_hz,type  (the least stable mode)
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,26 +12,36 @@
 #include "../analysis/stability.h"
 #include "cli.h"
 
-int cmd_stability(int argc, char **argv)
+typedef struct {
+  const char *out, *eigensolver;
+  cli_range range;
+} stability_args;
+
+static const cli_option stability_opts[] = {
+  { "--wind-range", "A:B[:S]", CLI_RANGE, offsetof(stability_args, range), 0,
+    "the sweep, m/s (required; default step 0.25)" },
+  { "--eigensolver", "auto|dense|arnoldi", CLI_STRING, offsetof(stability_args, eigensolver), 0,
+    "as for modes (default auto)" },
+  { "--out", "FILE", CLI_STRING, offsetof(stability_args, out), CLI_OUTPUT,
+    "write wind_speed,max_growth_rate,frequency_hz,type (required)" },
+  CLI_END
+};
+
+static int cmd_stability(int argc, char **argv)
 {
-  const char *model_path = NULL, *out = NULL, *range = NULL;
-  modes_method method = MODES_AUTO;
-  for (int i = 2; i < argc; i++) {
-    if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
-    else if (!strcmp(argv[i], "--eigensolver")) { method = cli_eigensolver(i + 1 < argc ? argv[i + 1] : NULL); i++; }
-    else if (!strcmp(argv[i], "--wind-range") && i + 1 < argc) range = argv[++i];
-    else if (argv[i][0] == '-') { fprintf(stderr, "gallop stability: unknown option '%s'\n", argv[i]); return 2; }
-    else if (!model_path) model_path = argv[i];
-    else { fprintf(stderr, "gallop stability: unexpected argument '%s'\n", argv[i]); return 2; }
-  }
-  double A, B, S;
-  char tail;
-  if (!model_path || !out || !range) {
-    fprintf(stderr, "usage: gallop stability MODEL --wind-range A:B:STEP [--eigensolver auto|dense|arnoldi] --out FILE\n");
+  stability_args a = { NULL, "auto", CLI_RANGE_UNSET };
+  const char *model_path;
+  CLI_PARSE(&cli_cmd_stability, argc, argv, &a, &model_path);
+  const char *out = a.out;
+  const modes_method method = cli_eigensolver(a.eigensolver);
+  if (!out || !a.range.given) {
+    fprintf(stderr, "gallop stability: --wind-range and --out are required (usage: gallop stability %s)\n",
+            cli_cmd_stability.synopsis);
     return 2;
   }
-  if (sscanf(range, "%lf:%lf:%lf%c", &A, &B, &S, &tail) != 3 || !(S > 0) || B < A || A < 0) {
-    fprintf(stderr, "gallop stability: --wind-range '%s' must be A:B:STEP with 0 <= A <= B, STEP > 0\n", range);
+  const double A = a.range.a, B = a.range.b, S = a.range.has_step ? a.range.s : 0.25;
+  if (!(S > 0) || B < A || A < 0) {
+    fprintf(stderr, "gallop stability: --wind-range must be A:B[:STEP] with 0 <= A <= B, STEP > 0\n");
     return 2;
   }
   gallop_model *m = cli_read_model(model_path);
@@ -46,10 +57,14 @@ int cmd_stability(int argc, char **argv)
   const int n = (int)floor((B - A) / S + 1e-9) + 1;
   double smax = -INFINITY, Wmax = A;
   int unstable = 0, warned = 0;
+  progress pr;
+  progress_start(&pr, "gallop stability", n);
   for (int k = 0; k < n; k++) {
     stability_point pt;
     const double W = A + k * S;
+    progress_update(&pr, k, "W = %.3f m/s (%d of %d)", W, k + 1, n);
     if (stability_at(c, W, &pt, NULL)) {
+      progress_end(&pr);
       fprintf(stderr, "gallop stability: %s\n", c->err);
       status = 1;
       break;
@@ -59,10 +74,11 @@ int cmd_stability(int argc, char **argv)
     if (pt.sigma > smax) { smax = pt.sigma; Wmax = W; }
     unstable += pt.sigma > 0;
     if (pt.sigma_real > 0 && !warned++)
-      fprintf(stderr, "gallop stability: warning: a real eigenvalue or massless-rotation mode has growth rate "
+      progress_note(&pr, "gallop stability: warning: a real eigenvalue or massless-rotation mode has growth rate "
               "%.4g 1/s > 0 at W = %g m/s (static divergence, or Rayleigh damping b K0 on massless rotations "
               "away from the still-air state); it is not in max_growth_rate\n", pt.sigma_real, W);
   }
+  progress_end(&pr);
   if (fclose(f)) status = 1;
   printf("wind_points = %d\n", n);
   printf("unstable_points = %d\n", unstable);
@@ -77,3 +93,8 @@ int cmd_stability(int argc, char **argv)
   model_free(m);
   return status;
 }
+
+const cli_command cli_cmd_stability = {
+  "stability", "MODEL --wind-range A:B[:S] --out FILE [options]",
+  "largest growth rate along the static branch (the least stable mode)", "", stability_opts, cmd_stability
+};

@@ -3,6 +3,7 @@
  * the nodal CSV, and the finite-difference check of the Jacobians.
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -78,43 +79,51 @@ static int check_jacobian(gallop_system *s, const double *q, double W)
   return ok ? 0 : 1;
 }
 
-int cmd_static(int argc, char **argv)
+typedef struct {
+  const char *nodes, *out, *method;
+  int steps, check;
+  double W, profile;
+  cli_range range;
+} static_args;
+
+static const cli_option static_opts[] = {
+  { "--wind", "W", CLI_DOUBLE, offsetof(static_args, W), 0, "wind speed, m/s (default: the model's wind.speed)" },
+  { "--steps", "N", CLI_INT, offsetof(static_args, steps), 0, "load steps (default: the model's static.steps)" },
+  { "--nodes", "FILE", CLI_STRING, offsetof(static_args, nodes), CLI_OUTPUT,
+    "write node,x0,y0,z0,ux,uy,uz,rx,ry,rz" },
+  { "--check-jacobian", NULL, CLI_FLAG, offsetof(static_args, check), 0,
+    "compare the analytic Jacobians with central finite differences\n(exit 1 above 1e-6)" },
+  { "--wind-range", "A:B[:S]", CLI_RANGE, offsetof(static_args, range), 0,
+    "continuation in wind speed from A to B, step S (default 0.5 m/s), with --out:\n"
+    "wind_speed,swing_deg,twist_deg,midspan_y,midspan_z,max_tension,newton_iterations" },
+  { "--method", "natural|arclength", CLI_STRING, offsetof(static_args, method), 0,
+    "continuation method (default natural; arclength passes folds)" },
+  { "--profile", "W", CLI_DOUBLE, offsetof(static_args, profile), 0,
+    "with --out: x,swing_deg,twist_deg,y,z along the span at wind speed W" },
+  { "--out", "FILE", CLI_STRING, offsetof(static_args, out), CLI_OUTPUT, "the CSV of --wind-range or --profile" },
+  CLI_END
+};
+
+static int cmd_static(int argc, char **argv)
 {
-  const char *model_path = NULL, *nodes_path = NULL, *out = NULL, *range = NULL;
-  int check = 0, steps = -1;
-  double W = NAN, profile = NAN;
+  static_args a = { NULL, NULL, "natural", -1, 0, NAN, NAN, CLI_RANGE_UNSET };
+  const char *model_path;
+  CLI_PARSE(&cli_cmd_static, argc, argv, &a, &model_path);
+  const char *nodes_path = a.nodes, *out = a.out;
+  const int check = a.check, steps = a.steps;
+  double W = a.W;
+  const double profile = a.profile;
   cont_method method = CONT_NATURAL;
-  for (int i = 2; i < argc; i++) {
-    if (!strcmp(argv[i], "--nodes") && i + 1 < argc) nodes_path = argv[++i];
-    else if (!strcmp(argv[i], "--wind")) { W = cli_double("--wind", i + 1 < argc ? argv[i + 1] : NULL); i++; }
-    else if (!strcmp(argv[i], "--steps")) { steps = cli_int("--steps", i + 1 < argc ? argv[i + 1] : NULL); i++; }
-    else if (!strcmp(argv[i], "--check-jacobian")) check = 1;
-    else if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
-    else if (!strcmp(argv[i], "--wind-range") && i + 1 < argc) range = argv[++i];
-    else if (!strcmp(argv[i], "--profile")) { profile = cli_double("--profile", i + 1 < argc ? argv[i + 1] : NULL); i++; }
-    else if (!strcmp(argv[i], "--method") && i + 1 < argc) {
-      const char *v = argv[++i];
-      if (!strcmp(v, "natural")) method = CONT_NATURAL;
-      else if (!strcmp(v, "arclength")) method = CONT_ARCLENGTH;
-      else { fprintf(stderr, "gallop static: --method must be natural or arclength (got '%s')\n", v); return 2; }
-    }
-    else if (argv[i][0] == '-') { fprintf(stderr, "gallop static: unknown option '%s'\n", argv[i]); return 2; }
-    else if (!model_path) model_path = argv[i];
-    else { fprintf(stderr, "gallop static: unexpected argument '%s'\n", argv[i]); return 2; }
-  }
-  if (!model_path) {
-    fprintf(stderr, "usage: gallop static MODEL [--nodes FILE] [--wind W] [--steps N] [--check-jacobian]\n"
-                    "       gallop static MODEL --wind-range A:B:STEP --out FILE [--method natural|arclength]\n"
-                    "       gallop static MODEL --profile W --out FILE\n");
+  if (!strcmp(a.method, "arclength")) method = CONT_ARCLENGTH;
+  else if (strcmp(a.method, "natural")) {
+    fprintf(stderr, "gallop static: --method must be natural or arclength (got '%s')\n", a.method);
     return 2;
   }
-  double ra = 0, rb = 0, rs = 0;
-  if (range) {
-    char tail;
-    if (sscanf(range, "%lf:%lf:%lf%c", &ra, &rb, &rs, &tail) != 3 || !(rs > 0) || rb == ra) {
-      fprintf(stderr, "gallop static: --wind-range wants A:B:STEP with STEP > 0 and A != B (got '%s')\n", range);
-      return 2;
-    }
+  const int range = a.range.given;
+  const double ra = a.range.a, rb = a.range.b, rs = a.range.has_step ? a.range.s : 0.5;
+  if (range && (!(rs > 0) || rb == ra)) {
+    fprintf(stderr, "gallop static: --wind-range wants A:B[:STEP] with STEP > 0 and A != B\n");
+    return 2;
   }
   if ((range || !isnan(profile)) && !out) {
     fprintf(stderr, "gallop static: --wind-range and --profile need --out FILE\n");
@@ -173,3 +182,8 @@ int cmd_static(int argc, char **argv)
   model_free(m);
   return status;
 }
+
+const cli_command cli_cmd_static = {
+  "static", "MODEL [options]", "static equilibrium with KINSOL + KLU, continuation in W, span profiles",
+  "", static_opts, cmd_static
+};

@@ -15,6 +15,7 @@
  *   stderr one progress line per speed when stderr is a terminal.
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -23,11 +24,33 @@
 #include "../analysis/sweep.h"
 #include "cli.h"
 
-static const char sweep_usage[] =
-  "usage: gallop sweep MODEL --wind-range A:B:STEP [--direction up|down|both] --out FILE\n"
-  "                    [--trajectory FILE] [--t-max T] [--cycles N] [--tol R]\n"
-  "                    [--rest-amplitude A] [--seed-amplitude A] [--output-step DT]\n"
-  "                    [--rtol R] [--atol A] [--ice-angle DEG]\n";
+typedef struct {
+  const char *out, *traj, *direction;
+  cli_range range;
+  double t_max, tol, rest_amplitude, seed_amplitude, output_step, rtol, atol;
+  int cycles;
+} sweep_args;
+
+static const cli_option sweep_opts[] = {
+  { "--wind-range", "A:B[:S]", CLI_RANGE, offsetof(sweep_args, range), 0, "the speeds, m/s (required; default step 1)" },
+  { "--direction", "up|down|both", CLI_STRING, offsetof(sweep_args, direction), 0,
+    "default up; both: up, then back down" },
+  { "--out", "FILE", CLI_STRING, offsetof(sweep_args, out), CLI_OUTPUT,
+    "CSV wind_speed,direction,amplitude_quarter,amplitude_quarter_y,\n"
+    "amplitude_quarter_z,period,state (required)" },
+  { "--trajectory", "FILE", CLI_STRING, offsetof(sweep_args, traj), CLI_OUTPUT,
+    "the last cycles of the l/4 orbit at each speed" },
+  { "--t-max", "T", CLI_DOUBLE, offsetof(sweep_args, t_max), 0, "time limit per speed, s (default 3000)" },
+  { "--cycles", "N", CLI_INT, offsetof(sweep_args, cycles), 0, "settled: amplitude change <= --tol over N cycles (5)" },
+  { "--tol", "R", CLI_DOUBLE, offsetof(sweep_args, tol), 0, "relative amplitude change called settled (2e-3)" },
+  { "--rest-amplitude", "A", CLI_DOUBLE, offsetof(sweep_args, rest_amplitude), 0, "rest below A, m (1e-4)" },
+  { "--seed-amplitude", "A", CLI_DOUBLE, offsetof(sweep_args, seed_amplitude), 0,
+    "the seed along the least stable mode, m (0.01)" },
+  { "--output-step", "DT", CLI_DOUBLE, offsetof(sweep_args, output_step), 0, "s between samples" },
+  { "--rtol", "R", CLI_DOUBLE, offsetof(sweep_args, rtol), 0, "IDA relative tolerance" },
+  { "--atol", "A", CLI_DOUBLE, offsetof(sweep_args, atol), 0, "IDA absolute tolerance" },
+  CLI_END
+};
 
 typedef struct {
   double first, last, amax, amax_W;
@@ -35,7 +58,7 @@ typedef struct {
 } dir_summary;
 
 static int run_dir(sweep_ctx *c, double A, double B, double S, int dir, FILE *f, FILE *ft,
-                   dir_summary *ds, int progress, char *err, size_t errlen)
+                   dir_summary *ds, progress *pr, int *done, char *err, size_t errlen)
 {
   const int n = (int)floor((B - A) / S + 1e-9) + 1;
   ds->first = ds->last = NAN;
@@ -44,8 +67,10 @@ static int run_dir(sweep_ctx *c, double A, double B, double S, int dir, FILE *f,
   for (int k = 0; k < n; k++) {
     const double W = dir > 0 ? A + k * S : A + (n - 1 - k) * S;
     sweep_point pt;
-    if (sweep_speed(c, W, dir, &pt, err, errlen)) return 1;
     const char *dn = dir > 0 ? "up" : "down";
+    progress_update(pr, *done, "%s W = %.3f m/s", dn, W);
+    if (sweep_speed(c, W, dir, &pt, err, errlen)) { progress_end(pr); return 1; }
+    ++*done;
     fprintf(f, "%.10g,%s,%.10g,%.10g,%.10g,%.10g,%s\n", W, dn, pt.amplitude, pt.amplitude_y,
             pt.amplitude_z, pt.period, sweep_state_name(pt.state));
     fflush(f);
@@ -60,8 +85,8 @@ static int run_dir(sweep_ctx *c, double A, double B, double S, int dir, FILE *f,
       if (isnan(ds->last) || W > ds->last) ds->last = W;
       if (pt.amplitude > ds->amax) { ds->amax = pt.amplitude; ds->amax_W = W; }
     }
-    if (progress)
-      fprintf(stderr, "gallop sweep: %s %2d/%d W = %6.3f m/s  %-14s A = %.4g m  T = %.4g s  "
+    if (pr->on)
+      progress_note(pr, "gallop sweep: %s %2d/%d W = %6.3f m/s  %-14s A = %.4g m  T = %.4g s  "
                       "(%.0f s simulated, %d cycles, %.1f s)\n",
               dn, k + 1, n, W, sweep_state_name(pt.state), pt.amplitude, pt.period, pt.t_end,
               pt.ncycles, pt.wall);
@@ -83,36 +108,31 @@ static void print_summary(const char *dn, const dir_summary *ds)
   printf("%s_max_amplitude = %.6g m (at %.6g m/s)\n", dn, ds->amax, ds->amax_W);
 }
 
-int cmd_sweep(int argc, char **argv)
+static int cmd_sweep(int argc, char **argv)
 {
-  const char *model_path = NULL, *out = NULL, *traj = NULL, *range = NULL, *direction = "up";
-  double ice_angle = NAN;
   sweep_options o;
   sweep_options_default(&o);
-  for (int i = 2; i < argc; i++) {
-    const char *val = i + 1 < argc ? argv[i + 1] : NULL;
-    if (!strcmp(argv[i], "--out") && val) { out = val; i++; }
-    else if (!strcmp(argv[i], "--trajectory") && val) { traj = val; i++; }
-    else if (!strcmp(argv[i], "--wind-range") && val) { range = val; i++; }
-    else if (!strcmp(argv[i], "--direction") && val) { direction = val; i++; }
-    else if (!strcmp(argv[i], "--t-max")) { o.t_max = cli_double("--t-max", val); i++; }
-    else if (!strcmp(argv[i], "--cycles")) { o.cycles = cli_int("--cycles", val); i++; }
-    else if (!strcmp(argv[i], "--tol")) { o.tol = cli_double("--tol", val); i++; }
-    else if (!strcmp(argv[i], "--rest-amplitude")) { o.rest_amplitude = cli_double("--rest-amplitude", val); i++; }
-    else if (!strcmp(argv[i], "--seed-amplitude")) { o.seed_amplitude = cli_double("--seed-amplitude", val); i++; }
-    else if (!strcmp(argv[i], "--output-step")) { o.output_step = cli_double("--output-step", val); i++; }
-    else if (!strcmp(argv[i], "--rtol")) { o.rtol = cli_double("--rtol", val); i++; }
-    else if (!strcmp(argv[i], "--atol")) { o.atol = cli_double("--atol", val); i++; }
-    else if (!strcmp(argv[i], "--ice-angle")) { ice_angle = cli_double("--ice-angle", val); i++; }
-    else if (argv[i][0] == '-') { fprintf(stderr, "gallop sweep: unknown option '%s'\n%s", argv[i], sweep_usage); return 2; }
-    else if (!model_path) model_path = argv[i];
-    else { fprintf(stderr, "gallop sweep: unexpected argument '%s'\n", argv[i]); return 2; }
+  sweep_args a = { NULL, NULL, "up", CLI_RANGE_UNSET, o.t_max, o.tol, o.rest_amplitude, o.seed_amplitude, o.output_step,
+                   o.rtol, o.atol, o.cycles };
+  const char *model_path;
+  CLI_PARSE(&cli_cmd_sweep, argc, argv, &a, &model_path);
+  const char *out = a.out, *traj = a.traj, *direction = a.direction;
+  o.t_max = a.t_max;
+  o.tol = a.tol;
+  o.rest_amplitude = a.rest_amplitude;
+  o.seed_amplitude = a.seed_amplitude;
+  o.output_step = a.output_step;
+  o.rtol = a.rtol;
+  o.atol = a.atol;
+  o.cycles = a.cycles;
+  if (!out || !a.range.given) {
+    fprintf(stderr, "gallop sweep: --wind-range and --out are required (usage: gallop sweep %s)\n",
+            cli_cmd_sweep.synopsis);
+    return 2;
   }
-  if (!model_path || !out || !range) { fputs(sweep_usage, stderr); return 2; }
-  double A, B, S;
-  char tail;
-  if (sscanf(range, "%lf:%lf:%lf%c", &A, &B, &S, &tail) != 3 || !(S > 0) || B < A || A < 0) {
-    fprintf(stderr, "gallop sweep: --wind-range '%s' must be A:B:STEP with 0 <= A <= B, STEP > 0\n", range);
+  const double A = a.range.a, B = a.range.b, S = a.range.has_step ? a.range.s : 1.0;
+  if (!(S > 0) || B < A || A < 0) {
+    fprintf(stderr, "gallop sweep: --wind-range must be A:B[:STEP] with 0 <= A <= B, STEP > 0\n");
     return 2;
   }
   const int up = !strcmp(direction, "up") || !strcmp(direction, "both");
@@ -125,7 +145,6 @@ int cmd_sweep(int argc, char **argv)
   }
   gallop_model *m = cli_read_model(model_path);
   if (!m) return 1;
-  if (!isnan(ice_angle)) onset_set_ice_angle(m, ice_angle);
   char err[1024];
   sweep_ctx *c = sweep_create(m, &o, err, sizeof err);
   if (!c) { fprintf(stderr, "gallop sweep: %s\n", err); model_free(m); return 1; }
@@ -139,7 +158,7 @@ int cmd_sweep(int argc, char **argv)
     if (!ft) { status = 1; goto done; }
   }
   printf("model = %s\n", m->path);
-  if (!isnan(ice_angle)) printf("ice_angle = %.6g deg\n", ice_angle);
+  if (m->has_aero) printf("ice_angle = %.6g deg\n", m->ice_angle);
   printf("wind_range = %g:%g:%g m/s, direction %s\n", A, B, S, direction);
   printf("integrator = ida (DAE, massless rotations), rtol %.3g, atol %.3g, output step %.3g s\n", o.rtol,
          o.atol, o.output_step);
@@ -148,21 +167,25 @@ int cmd_sweep(int argc, char **argv)
   printf("seed = least stable mode, %.3g m\n", o.seed_amplitude);
   damping_print(stdout, &sweep_stability(c)->fit);
   fflush(stdout);
-  const int progress = cli_progress_enabled();
+  const int nspeeds = (int)floor((B - A) / S + 1e-9) + 1;
+  progress pr;
+  progress_start(&pr, "gallop sweep", (double)nspeeds * (up + down));
+  int done = 0;
   const double t0 = dyn_clock();
   dir_summary su, sd;
   memset(&su, 0, sizeof su);
   memset(&sd, 0, sizeof sd);
-  if (up && run_dir(c, A, B, S, +1, f, ft, &su, progress, err, sizeof err)) {
+  if (up && run_dir(c, A, B, S, +1, f, ft, &su, &pr, &done, err, sizeof err)) {
     fprintf(stderr, "gallop sweep: %s\n", err);
     status = 1;
     goto done;
   }
-  if (down && run_dir(c, A, B, S, -1, f, ft, &sd, progress, err, sizeof err)) {
+  if (down && run_dir(c, A, B, S, -1, f, ft, &sd, &pr, &done, err, sizeof err)) {
     fprintf(stderr, "gallop sweep: %s\n", err);
     status = 1;
     goto done;
   }
+  progress_end(&pr);
   if (up) print_summary("up", &su);
   if (down) print_summary("down", &sd);
   printf("wall_time = %.2f s\n", dyn_clock() - t0);
@@ -174,3 +197,10 @@ done:
   model_free(m);
   return status;
 }
+
+const cli_command cli_cmd_sweep = {
+  "sweep", "MODEL --wind-range A:B[:S] --out FILE [options]",
+  "settled galloping amplitude at l/4 against W, each speed started from the previous one (IDA)",
+  "--ice-angle DEG (a common option) sets the model's ice angle, as before.\n",
+  sweep_opts, cmd_sweep
+};

@@ -1,103 +1,43 @@
 /*
- * main.c -- the `gallop` command: dispatch to the subcommands.
+ * main.c -- the `gallop` command: dispatch to the subcommands listed in
+ * cli_commands.c; help, man page and --version.
  */
 #include <stdio.h>
 #include <string.h>
 
 #include "cli.h"
 
-static const char usage[] =
-  "gallop -- galloping of iced suspended cables (corotational beams, quasi-steady\n"
-  "aerodynamics, SUNDIALS + KLU)\n"
-  "\n"
-  "usage: gallop COMMAND MODEL [options]\n"
-  "\n"
-  "commands:\n"
-  "  check MODEL             validate a model file and print derived quantities\n"
-  "                          (cable length, H, sag, Irvine's lambda^2 and frequencies)\n"
-  "  static MODEL [options]  static equilibrium with KINSOL + KLU\n"
-  "      --nodes FILE          write node,x0,y0,z0,ux,uy,uz,rx,ry,rz\n"
-  "      --wind W              wind speed, m/s (default: the model's wind.speed)\n"
-  "      --steps N             load steps (default: the model's static.steps)\n"
-  "      --check-jacobian      compare the analytic Jacobians of the model with\n"
-  "                            central finite differences and report the error\n"
-  "      --wind-range A:B:STEP --out FILE   continuation in wind speed: CSV\n"
-  "                            wind_speed,swing_deg,twist_deg,midspan_y,midspan_z,\n"
-  "                            max_tension,newton_iterations\n"
-  "      --method natural|arclength        (default natural; arclength passes folds)\n"
-  "      --profile W --out FILE            CSV x,swing_deg,twist_deg,y,z along the span\n"
-  "  modes MODEL [options]   modes of the linearization at an equilibrium\n"
-  "      --out FILE            write index,frequency_hz,damping_ratio,growth_rate,type\n"
-  "      --wind W              wind speed, m/s (default: the model's wind.speed)\n"
-  "      --count N             modes reported (default 12); --undamped: K and M only\n"
-  "      --eigensolver auto|dense|arnoldi  (default auto: LAPACK dggev, every mode,\n"
-  "                            up to 1000 unknowns; ARPACK shift-invert Arnoldi,\n"
-  "                            the ~15 lowest modes, above); also for stability, onset\n"
-  "  stability MODEL --wind-range A:B:STEP --out FILE\n"
-  "                          largest growth rate along the static branch:\n"
-  "                          wind_speed,max_growth_rate,frequency_hz,type\n"
-  "  onset MODEL [--wind-range A:B] [--step S] [--out FILE] [--worst-ice-angle]\n"
-  "                          galloping onset/restabilization speeds (NLopt)\n"
-  "  run MODEL --wind W --duration T --out FILE [options]\n"
-  "                          time integration from the static equilibrium at W\n"
-  "                          plus a mode-shaped perturbation; CSV\n"
-  "                          t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg\n"
-  "      --integrator NAME     ida (default; DAE or ODE), cvode, arkode (ODE only:\n"
-  "                            need rotary inertia)\n"
-  "      --rtol R --atol A     tolerances (default 1e-6, 1e-8)\n"
-  "      --output-step DT      s between rows (default 0.05)\n"
-  "      --perturb MODE:AMP    displacement along a mode, m (default: the least\n"
-  "                            stable mode, 0.01)\n"
-  "      --rotary-inertia J    kg m^2/m, overrides section.rotary_inertia\n"
-  "      --max-step H          largest internal step, s\n"
-  "      --max-steps N         internal steps allowed per output step (default 100000)\n"
-  "      --max-order K         BDF order limit of ida and cvode (default 5)\n"
-  "  compare MODEL --wind W --duration T [options]\n"
-  "                          every integrator and tolerance against a reference\n"
-  "                          (IDA, 100 times tighter): errors, statistics, CSV and\n"
-  "                          a work-precision figure (FILE.png)\n"
-  "      --tolerances LIST     rtol values (default 1e-3,1e-4,1e-5,1e-6)\n"
-  "      --integrators LIST    default ida,cvode,arkode\n"
-  "      --atol-scale S        atol = rtol * S (default 1e-2)\n"
-  "      --repeat N            run each case N times, keep the fastest wall time\n"
-  "      --rotary-inertia J, --perturb MODE:AMP, --output-step DT, --max-order K\n"
-  "                            as for run\n"
-  "      --out FILE            default results/compare.csv\n"
-  "  sweep MODEL --wind-range A:B:STEP --out FILE [options]\n"
-  "                          settled galloping amplitude at l/4 against W, each speed\n"
-  "                          started from the previous one (IDA); CSV wind_speed,\n"
-  "                          direction,amplitude_quarter,amplitude_quarter_y,\n"
-  "                          amplitude_quarter_z,period,state\n"
-  "      --direction up|down|both   (default up; both: up, then back down)\n"
-  "      --trajectory FILE     the last cycles of the l/4 orbit at each speed\n"
-  "      --t-max T             time limit per speed, s (default 3000)\n"
-  "      --cycles N --tol R    settled: amplitude change <= R over N cycles (5, 2e-3)\n"
-  "      --rest-amplitude A    rest below A, m (1e-4); --seed-amplitude A (0.01 m)\n"
-  "      --ice-angle DEG       override the model's ice angle\n"
-  "  help                    this text\n"
-  "\n"
-  "Every command takes --set KEY=VALUE (repeatable): override one model-file key,\n"
-  "validated as if written in the file, e.g. --set ice.angle=30 --set cable.elements=64\n"
-  "\n"
-  "Output: summaries as `name = value unit` lines on stdout; CSV files with one\n"
-  "header line and a FILE.meta beside them. See docs/cli.md.\n";
-
 int main(int argc, char **argv)
 {
-  const int rc = cli_take_sets(&argc, argv);
-  if (rc) return rc;
-  if (argc < 2 || !strcmp(argv[1], "help") || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
-    fputs(usage, stdout);
-    return argc < 2 ? 2 : 0;
+  if (argc < 2) {
+    cli_print_help(stderr);
+    return 2;
   }
-  if (!strcmp(argv[1], "check")) return cmd_check(argc, argv);
-  if (!strcmp(argv[1], "static")) return cmd_static(argc, argv);
-  if (!strcmp(argv[1], "modes")) return cmd_modes(argc, argv);
-  if (!strcmp(argv[1], "stability")) return cmd_stability(argc, argv);
-  if (!strcmp(argv[1], "onset")) return cmd_onset(argc, argv);
-  if (!strcmp(argv[1], "run")) return cmd_run(argc, argv);
-  if (!strcmp(argv[1], "compare")) return cmd_compare(argc, argv);
-  if (!strcmp(argv[1], "sweep")) return cmd_sweep(argc, argv);
-  fprintf(stderr, "gallop: unknown command '%s' (gallop help lists them)\n", argv[1]);
+  const char *a = argv[1];
+  if (!strcmp(a, "--version") || !strcmp(a, "version")) {
+    cli_versions(stdout);
+    return 0;
+  }
+  if (!strcmp(a, "help") || !strcmp(a, "--help") || !strcmp(a, "-h")) {
+    if (argc > 2 && !strcmp(argv[2], "--man")) { cli_print_man(stdout); return 0; }
+    if (argc > 2) {
+      const cli_command *c = cli_find_command(argv[2]);
+      if (!c) { fprintf(stderr, "gallop: unknown command '%s' (gallop help lists them)\n", argv[2]); return 2; }
+      cli_print_command_help(stdout, c);
+      return 0;
+    }
+    cli_print_help(stdout);
+    return 0;
+  }
+  const cli_command *c = cli_find_command(a);
+  if (c) return c->run(argc, argv);
+  const char *best = NULL;
+  int bd = 3;
+  for (int k = 0; cli_commands[k]; k++) {
+    const int d = cli_edit_distance(a, cli_commands[k]->name);
+    if (d < bd) { bd = d; best = cli_commands[k]->name; }
+  }
+  fprintf(stderr, "gallop: unknown command '%s'%s%s%s (gallop help lists them)\n", a, best ? " (did you mean " : "",
+          best ? best : "", best ? "?)" : "");
   return 2;
 }

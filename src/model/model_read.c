@@ -15,6 +15,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <libconfig.h>
 
@@ -31,6 +32,9 @@
 #define DIAMETER_MAX 1.0     /* m       */
 #define ECCENTRICITY_MAX 1.0 /* m       */
 #define ANGLE_MAX 360.0      /* degrees */
+#ifndef GALLOP_DATADIR       /* the installed data (Makefile: PREFIX/share/gallop) */
+#define GALLOP_DATADIR "/usr/local/share/gallop"
+#endif
 
 static char *dup_string(const char *s)
 {
@@ -256,13 +260,31 @@ static int read_aero(mk_ctx *c, const config_setting_t *g, gallop_model *m)
   if (mk_string(c, g, "aero", "table", MK_REQUIRED, &table) < 0) return -1;
   const config_setting_t *st = config_setting_get_member(g, "table");
   if (table[0] == '\0') return mk_error(c, st, "aero.table", "must not be empty");
-  char dir[4096];
-  if (table[0] == '/') dir[0] = '\0';
-  else dir_of(m->path, dir, sizeof dir);
-  size_t n = strlen(dir) + strlen(table) + 1;
-  m->table_path = malloc(n);
+  /* where the table may be: beside the model (its path taken relative to the
+   * model file), then the installed data directory (GALLOP_DATADIR, or the
+   * environment variable of that name) by the table's file name */
+  char cand[2][4096];
+  int ncand = 1;
+  if (table[0] == '/') snprintf(cand[0], sizeof cand[0], "%s", table);
+  else {
+    char dir[4096];
+    dir_of(m->path, dir, sizeof dir);
+    snprintf(cand[0], sizeof cand[0], "%s%s", dir, table);
+    const char *env = getenv("GALLOP_DATADIR");
+    const char *base = strrchr(table, '/');
+    snprintf(cand[1], sizeof cand[1], "%s/models/aero/%s", env && env[0] ? env : GALLOP_DATADIR,
+             base ? base + 1 : table);
+    ncand = 2;
+  }
+  int k = 0;
+  while (k < ncand - 1 && access(cand[k], F_OK) != 0) k++;
+  if (access(cand[k], F_OK) != 0) {
+    if (ncand == 1) return mk_error(c, st, "aero.table", "%s: %s", cand[0], strerror(errno));
+    return mk_error(c, st, "aero.table", "table '%s' not found: looked in %s (beside the model) and %s (the "
+                    "installed data)", table, cand[0], cand[1]);
+  }
+  m->table_path = strdup(cand[k]);
   if (!m->table_path) return mk_error(c, st, "aero.table", "out of memory");
-  snprintf(m->table_path, n, "%s%s", dir, table);
   char terr[1024] = "";
   m->table = aero_table_read(m->table_path, terr, sizeof terr);
   if (!m->table)

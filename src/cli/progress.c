@@ -1,0 +1,79 @@
+/*
+ * progress.c -- the progress line of the long-running commands (progress.h).
+ */
+#define _POSIX_C_SOURCE 200809L
+#include "progress.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "cli.h"
+
+static double now_s(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+int cli_progress_enabled(void)
+{
+  return isatty(STDERR_FILENO);
+}
+
+static void fmt_time(char *buf, size_t len, double s)
+{
+  if (s < 0 || s != s) snprintf(buf, len, "?");
+  else if (s < 100) snprintf(buf, len, "%.0f s", s);
+  else if (s < 6000) snprintf(buf, len, "%.0f min %02.0f s", (double)(long)(s / 60), s - 60 * (double)(long)(s / 60));
+  else snprintf(buf, len, "%.1f h", s / 3600);
+}
+
+void progress_start(progress *p, const char *label, double total)
+{
+  p->label = label;
+  p->total = total;
+  p->t0 = now_s();
+  p->last = 0.0;
+  p->on = cli_progress_enabled();
+  p->drawn = 0;
+}
+
+void progress_update(progress *p, double done, const char *fmt, ...)
+{
+  if (!p->on) return;
+  const double t = now_s(), el = t - p->t0;
+  if (el < 1.0 || t - p->last < 0.25) return;
+  p->last = t;
+  char note[160] = "", e1[32], e2[32];
+  if (fmt) {
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(note, sizeof note, fmt, ap);
+    va_end(ap);
+  }
+  const double frac = p->total > 0 ? done / p->total : 0.0;
+  fmt_time(e1, sizeof e1, el);
+  fmt_time(e2, sizeof e2, frac > 0 ? el * (1.0 - frac) / frac : -1.0);
+  fprintf(stderr, "\r\033[K%s: %3.0f %%  %s  (%s elapsed, ETA %s)", p->label, 100.0 * frac, note, e1, e2);
+  fflush(stderr);
+  p->drawn = 1;
+}
+
+void progress_note(progress *p, const char *fmt, ...)
+{
+  if (p->drawn) { fputs("\r\033[K", stderr); p->drawn = 0; p->last = 0.0; }
+  va_list ap;
+  va_start(ap, fmt);
+  vfprintf(stderr, fmt, ap);
+  va_end(ap);
+}
+
+void progress_end(progress *p)
+{
+  if (p->drawn) fputs("\r\033[K", stderr);
+  fflush(stderr);
+  p->drawn = 0;
+}

@@ -1,0 +1,8 @@
+# fast.sed -- how tests/cli/run.sh shortens the commands it extracts from
+# README.md and docs/cli.md, so that the whole layer takes seconds: the
+# same commands, options and outputs, on shorter durations, coarser sweeps
+# and fewer tolerances.  One rule per expensive option.
+s/--duration 600/--duration 5/
+s/--duration 60/--duration 2 --tolerances 1e-3,1e-4/
+s/--wind-range 0:25:1 /--wind-range 8:9:1 --t-max 30 /
+s/--global-evals 24/--global-evals 3 --local-evals 1 --wind-range 0:30:1/

@@ -1,0 +1,152 @@
+#!/usr/bin/env bash
+# run.sh -- the command-line test layer (make test runs it after Criterion).
+#
+#   1. every `build/gallop ...` line of the ```sh blocks of README.md and
+#      docs/cli.md, shortened by fast.sed, run from a scratch directory:
+#      exit status 0 and the key output of expect.txt;
+#   2. --help of every command (exit 0), --version, the man page and the
+#      help agreeing option for option (both come from the option tables);
+#   3. usage errors: a missing value, an unknown option with a suggestion,
+#      an unknown command, a bad --set, exit status 2;
+#   4. outputs: a missing directory is created, an unwritable path is
+#      refused before anything is computed, defaults go to the current
+#      directory; tables found through the installed data directory;
+#   5. onset --worst-ice-angle prints its table and writes its CSV, "none"
+#      rows included;
+#   6. make install into a DESTDIR, gallop check on an installed model from
+#      another directory, make uninstall leaves nothing.
+# Prints one line per check and `cli tests: N passed, M failed`; exit 1 on
+# any failure.  Its numbers for docs/verification.md come from
+# scripts/verification_numbers.sh, not from here.
+set -uo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+G=${GALLOP:-build/gallop}
+case $G in /*) ;; *) G=$root/$G ;; esac
+T=$(mktemp -d /tmp/gallop_cli.XXXXXX)
+trap 'rm -rf "$T"' EXIT
+pass=0 fail=0
+ok() { pass=$((pass + 1)); echo "ok   $*"; }
+bad() { fail=$((fail + 1)); echo "FAIL $*"; }
+
+# run NAME EXPECTED_RC PATTERN CMD...: CMD's status must be EXPECTED_RC and
+# its stdout+stderr must match PATTERN (grep -E)
+run() {
+  local name=$1 want=$2 pat=$3; shift 3
+  "$@" > "$T/out" 2>&1
+  local rc=$?
+  if [ "$rc" -ne "$want" ]; then bad "$name: exit $rc, expected $want"; sed 's/^/     | /' "$T/out" | tail -5; return; fi
+  if ! grep -Eq -- "$pat" "$T/out"; then bad "$name: no line matching /$pat/"; sed 's/^/     | /' "$T/out" | tail -5; return; fi
+  ok "$name"
+}
+
+# 1. the documented commands
+doc_cmds() {
+  for f in "$root/README.md" "$root/docs/cli.md"; do
+    awk '/^```sh/ { on = 1; next } /^```/ { on = 0 } on && /^build\/gallop / { sub(/[ \t]+#.*$/, ""); print }' "$f"
+  done
+}
+mkdir -p "$T/work"
+n_doc=0
+while IFS= read -r line; do
+  n_doc=$((n_doc + 1))
+  cmdline=$(printf '%s\n' "$line" | sed -E -f "$here/fast.sed" \
+            -e "s#^build/gallop#$G#" -e "s#(^| )models/#\\1$root/models/#g" -e "s#MODEL#$root/models/benchmark/benchmark.cfg#")
+  sub=$(printf '%s\n' "$line" | awk '{ print $2 }')
+  pat=$(awk -v c="$sub" '$1 == c { $1 = ""; sub(/^ +/, ""); print; exit }' "$here/expect.txt")
+  [ -n "$pat" ] || pat='.'
+  case " $line " in *" --help "*) pat='^usage: gallop ' ;; *" --version "*) pat='^git_commit = ' ;; esac
+  cd "$T/work" || exit 1
+  # shellcheck disable=SC2086
+  run "docs: $line" 0 "$pat" $cmdline
+  cd "$root" || exit 1
+done < <(doc_cmds)
+[ "$n_doc" -ge 8 ] && ok "docs: $n_doc documented commands found" || bad "docs: only $n_doc documented commands found"
+
+# 2. help, version, man page
+cmds=$("$G" help | awk '/^commands:$/ { on = 1; next } on && /^  [a-z]/ { print $1 } on && /^$/ { exit }' | grep -v '^help$')
+[ "$(echo "$cmds" | wc -w)" -ge 8 ] && ok "help: $(echo $cmds) listed" || bad "help: commands missing: $cmds"
+"$G" help --man > "$T/gallop.1" 2>&1 || bad "help --man: exit status"
+for c in $cmds; do
+  run "$c --help" 0 "^usage: gallop $c " "$G" "$c" --help
+  # every option of `COMMAND --help` in the man page's section of COMMAND, and back
+  "$G" "$c" --help | sed -n '/^options:$/,/^$/p' | grep -oE '^  --[a-z-]+' | tr -d ' ' | sort > "$T/h"
+  awk -v c="$c" '/^\.S[SH]/ { on = ($0 ~ "^\\.SS \"gallop " c " ") } on && prev == ".TP" { print } { prev = $0 }' "$T/gallop.1" \
+    | grep -oE '^\.B \\-\\-[a-z\\-]+' | sed -e 's/^\.B //' -e 's/\\-/-/g' | sort > "$T/m"
+  if [ -s "$T/h" ] || [ "$c" = check ]; then
+    cmp -s "$T/h" "$T/m" && ok "$c: --help and the man page list the same $(wc -l < "$T/h") options" \
+      || { bad "$c: --help and the man page differ"; diff "$T/h" "$T/m" | head -5; }
+  else bad "$c: --help lists no options"; fi
+  # and `gallop help` has every one of them
+  "$G" help > "$T/help"
+  miss=$(while read -r o; do grep -q -- "  $o" "$T/help" || echo "$o"; done < "$T/h")
+  [ -z "$miss" ] && ok "$c: gallop help lists every option" || bad "$c: gallop help misses $miss"
+done
+run "--version" 0 '^sundials = [0-9]' "$G" --version
+run "--version: git commit" 0 '^git_commit = ' "$G" --version
+run "--version: KLU, NLopt, LAPACK, BLAS" 0 '^blas = ' "$G" --version
+for k in suitesparse nlopt lapack; do "$G" --version | grep -q "^$k = [0-9]" || bad "--version: no $k"; done
+
+# 3. usage errors
+S1=$root/models/benchmark/S1.cfg
+run "missing value" 2 'option --out needs a value FILE' "$G" modes "$S1" --out
+run "missing value before an option" 2 "option --out needs a value FILE \\(got the option '--wind'\\)" "$G" modes "$S1" --out --wind 3
+run "unknown option suggestion" 2 'did you mean --wind-range\?' "$G" stability "$S1" --wind-rnage 0:1 --out x.csv
+run "unknown command suggestion" 2 'did you mean check\?' "$G" chek "$S1"
+run "check --help is not a file" 0 '^usage: gallop check MODEL' "$G" check --help
+run "missing MODEL" 2 'missing MODEL' "$G" static
+run "bad range" 2 'wants A:B or A:B:STEP' "$G" stability "$S1" --wind-range 0:x --out x.csv
+run "bad --set" 2 "--set needs KEY=VALUE" "$G" check "$S1" --set ice.angle
+run "--set through the reader" 1 "key 'cable.elements'" "$G" check "$S1" --set cable.elements=0
+run "--ice-angle is --set ice.angle" 0 '^ice_angle = 33 deg' "$G" check "$S1" --ice-angle 33
+run "onset --step still accepted" 0 'deprecated' "$G" onset "$S1" --wind-range 0:2 --step 1 --out "$T/o.csv"
+
+# 4. outputs and paths
+run "missing directories created" 0 '^converged = yes' "$G" static "$S1" --nodes "$T/new/dir/n.csv"
+[ -s "$T/new/dir/n.csv" ] && [ -s "$T/new/dir/n.csv.meta" ] && ok "nodes CSV and .meta written" || bad "nodes CSV not written"
+grep -qiE 'written|[0-9]{4}-[0-9]{2}-[0-9]{2}T' "$T/new/dir/n.csv.meta" && bad ".meta carries a time stamp" || ok ".meta has no time stamp"
+grep -q '^sundials = ' "$T/new/dir/n.csv.meta" && grep -q '^git_commit = ' "$T/new/dir/n.csv.meta" \
+  && ok ".meta records the versions" || bad ".meta lacks the versions"
+mkdir -p "$T/ro" && chmod 555 "$T/ro"
+if [ "$(id -u)" -ne 0 ]; then
+  run "unwritable output refused" 1 "cannot write $T/ro/x.csv" "$G" run "$S1" --wind 10 --duration 600 --out "$T/ro/x.csv"
+fi
+touch "$T/afile"
+start=$(date +%s)
+run "output under a file refused before computing" 1 "cannot write $T/afile/x.csv" \
+  "$G" run "$S1" --wind 10 --duration 600 --out "$T/afile/x.csv"
+[ $(( $(date +%s) - start )) -le 2 ] && ok "... and at once" || bad "the unwritable output was found late"
+mkdir -p "$T/cwd" && cd "$T/cwd" && "$G" onset "$S1" --wind-range 0:2:1 > /dev/null 2>&1
+[ -f "$T/cwd/onset_S1.csv" ] && ok "onset's default output in the current directory" || bad "onset's default output not in the current directory"
+cd "$root" || exit 1
+cp "$S1" "$T/S1_elsewhere.cfg"
+run "table not found: where the reader looked" 1 "looked in .*u_ice_representative.csv \\(beside the model\\) and .*models/aero/u_ice_representative.csv" \
+  env GALLOP_DATADIR="$T/nowhere" "$G" check "$T/S1_elsewhere.cfg"
+run "table found in the data directory" 0 '^valid = yes' env GALLOP_DATADIR="$root" "$G" check "$T/S1_elsewhere.cfg"
+
+# 5. the worst-ice-angle table: every angle printed and written, none rows too
+run "worst ice angle: table printed" 0 '^ice_angle_evaluation = 1: ' \
+  "$G" onset "$S1" --worst-ice-angle --wind-range 0:1:0.5 --global-evals 3 --local-evals 0 \
+  --out "$T/w.csv" --angles-out "$T/wa.csv"
+[ "$(grep -c ',none$' "$T/wa.csv" 2>/dev/null)" -ge 1 ] && [ "$(wc -l < "$T/wa.csv")" -eq 4 ] \
+  && ok "worst ice angle: CSV with its none rows" || bad "worst ice angle: CSV $(cat "$T/wa.csv" 2>/dev/null | tr '\n' ' ')"
+[ -f "$T/w.csv" ] && ok "worst ice angle: --out written though no onset" || bad "worst ice angle: no --out"
+
+# 6. make install / uninstall into a DESTDIR
+if make -s -C "$root" install DESTDIR="$T/dest" > "$T/inst.log" 2>&1; then
+  ib=$(find "$T/dest" -path '*/bin/gallop' | head -n 1)
+  im=$(find "$T/dest" -path '*/share/gallop/models/benchmark/S2.cfg' | head -n 1)
+  mp=$(find "$T/dest" -name gallop.1 | head -n 1)
+  [ -n "$ib" ] && [ -n "$im" ] && [ -n "$mp" ] && [ -n "$(find "$T/dest" -path '*/share/doc/gallop/cli.md')" ] \
+    && ok "install: binary, man page, models, tables and docs" || bad "install: something missing"
+  mkdir -p "$T/elsewhere" && cd "$T/elsewhere" || exit 1
+  run "installed gallop check on an installed model, from another directory" 0 '^valid = yes' "$ib" check "$im"
+  cd "$root" || exit 1
+  make -s -C "$root" uninstall DESTDIR="$T/dest" > /dev/null 2>&1
+  [ -z "$(find "$T/dest" -type f)" ] && ok "uninstall: nothing left" || bad "uninstall left $(find "$T/dest" -type f | head -3)"
+else
+  bad "make install DESTDIR: $(tail -3 "$T/inst.log")"
+fi
+
+echo "cli tests: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
