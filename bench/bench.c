@@ -517,10 +517,15 @@ static void bench_ida600(const char *root)
   if (dyn_case_init(&dc, root, 16, 10.0)) { dyn_case_free(&dc); return; }
   dyn_row row;
   memset(&row, 0, sizeof row);
+  /* CPU time too: on a loaded machine the wall time says more about the
+   * other processes than about the library */
+  const clock_t c0 = clock();
   dyn_case_run(&dc, &dyn_ida, 0.0, DYN_DURATION, 0, &row.r);
+  const double cpu = (double)(clock() - c0) / CLOCKS_PER_SEC;
   record_dyn("dyn_ida_dae_massless", 16, DYN_DURATION, &row.r);
-  fprintf(stderr, "bench: ida600 %6.0f s simulated: %ld steps, %.3f s wall\n", DYN_DURATION, row.r.stats.steps,
-          row.r.stats.wall_time);
+  record("dyn_ida_dae_massless", 16, "cpu_seconds", cpu, "s");
+  fprintf(stderr, "bench: ida600 %6.0f s simulated: %ld steps, %.3f s wall, %.3f s CPU\n", DYN_DURATION,
+          row.r.stats.steps, row.r.stats.wall_time, cpu);
   dyn_case_free(&dc);
 }
 

@@ -235,7 +235,7 @@ static void rot18(const double Q[9], const double f[18], double g[18])
   for (int i = 0; i < 6; i++) mat3_vec(Q, f + 3 * i, g + 3 * i);
 }
 
-/* The representative coefficients (BENCHMARK.md) at alpha in degrees. */
+/* The representative coefficients (models/aero/README.md) at alpha in degrees. */
 static void rep_coeffs(double deg, double *cd, double *cl, double *cm)
 {
   const double a = deg * M_PI / 180.0, u = deg / 20.0;

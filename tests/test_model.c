@@ -2,7 +2,7 @@
  * test_model.c -- the model reader, the catenary generator and Irvine's
  * closed-form cable theory.
  *
- * References (../shared/benchmark/BENCHMARK.md): the benchmark cable (span
+ * References (docs/results.md and docs/verification.md): the benchmark cable (span
  * 267 m, m = 1.80 kg/m, EA = 29.7e6 N, H = 25 536 N) sits at lambda^2 =
  * 4 pi^2 with parabolic sag 6.162 m, catenary sag 6.166 m and the Irvine
  * frequencies listed below; Code_Aster SSNL114 reports a sag of 6.352 m.

@@ -1,5 +1,5 @@
 # u_ice_representative.awk -- the representative U-shaped ice coefficients of
-# ../../../shared/benchmark/BENCHMARK.md, as a gallop coefficient table.
+# the benchmark definition (docs/results.md), as a gallop coefficient table.
 #
 #   LC_ALL=C awk -f models/aero/u_ice_representative.awk > models/aero/u_ice_representative.csv
 #

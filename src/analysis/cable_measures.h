@@ -1,7 +1,7 @@
 /*
  * cable_measures.h -- the quantities engineers read off a cable state:
  * sag, horizontal and maximum tension, and at a node the swing angle and the
- * aerodynamic twist as BENCHMARK.md and DESIGN.md define them:
+ * aerodynamic twist as docs/theory.md defines them:
  *   swing  phi: tan(phi) = y / (-z), (y, z) the node's position relative to
  *          the chord through the two end supports;
  *   twist  psi: rotation of the cross section about global +x, measured from

@@ -132,6 +132,19 @@ run "worst ice angle: table printed" 0 '^ice_angle_evaluation = 1: ' \
   && ok "worst ice angle: CSV with its none rows" || bad "worst ice angle: CSV $(cat "$T/wa.csv" 2>/dev/null | tr '\n' ' ')"
 [ -f "$T/w.csv" ] && ok "worst ice angle: --out written though no onset" || bad "worst ice angle: no --out"
 
+# 5b. compare: skipped integrators as rows with their reason, the case on
+#     every row, the figure's title and rtol labels
+run "compare on the DAE" 0 '^cvode = skipped' "$G" compare "$S1" --wind 10 --duration 1 --tolerances 1e-3 \
+  --out "$T/cmp/c.csv"
+grep -q '^cvode,,,skipped,.*only IDA integrates the DAE' "$T/cmp/c.csv" && grep -q '^arkode,,,skipped,' "$T/cmp/c.csv" \
+  && ok "compare: skipped rows with the reason" || bad "compare: no skipped rows"
+awk -F, 'NR == 1 { n = NF } NR > 1 && (NF != n || $16 != 10 || $18 != 1) { bad = 1 } END { exit bad || NR < 4 }' "$T/cmp/c.csv" \
+  && ok "compare: the case (model, W, J, duration) on every row" || bad "compare: case columns"
+grep -q '^units = ' "$T/cmp/c.csv.meta" && ok "compare: units in the .meta" || bad "compare: no units"
+grep -q "set title \"S1.cfg, W = 10 m/s, J = 0 kg m^2/m" "$T/cmp/c.csv.gp" && grep -q "only IDA integrates the paper's DAE" "$T/cmp/c.csv.gp" \
+  && grep -q "sprintf('rtol" "$T/cmp/c.csv.gp" && ok "compare: figure title, DAE note and rtol labels" \
+  || bad "compare: figure script lacks title, note or labels"
+
 # 6. make install / uninstall into a DESTDIR
 if make -s -C "$root" install DESTDIR="$T/dest" > "$T/inst.log" 2>&1; then
   ib=$(find "$T/dest" -path '*/bin/gallop' | head -n 1)
