@@ -34,10 +34,13 @@ OUT      := out
 PREFIX   ?= /usr/local
 DATADIR  := $(PREFIX)/share/gallop
 VERSION  := 0.13.0
-# The commit, embedded at build time; a tarball without .git says so.
-GALLOP_GIT := $(shell if git -C $(CURDIR) rev-parse --git-dir >/dev/null 2>&1; then \
+# The commit, embedded at build time: from git in a checkout (+modified if
+# src/ or the Makefile differ from it), from .gallop-commit in a tarball of
+# make dist, else "unknown (no git)".
+GALLOP_GIT := $(shell if [ "$$(git -C $(CURDIR) rev-parse --show-toplevel 2>/dev/null)" = "$(CURDIR)" ]; then \
                 git -C $(CURDIR) rev-parse --short=12 HEAD; \
                 git -C $(CURDIR) diff --quiet HEAD -- src Makefile || echo '+modified'; \
+              elif [ -f $(CURDIR)/.gallop-commit ]; then cat $(CURDIR)/.gallop-commit; \
               else echo 'unknown (no git)'; fi | tr -d '\n')
 DEBS     := gcc libc6-dev libsundials-dev libsuitesparse-dev libnlopt-dev liblapack-dev libconfig-dev \
             libgsl-dev gnuplot-nox libcriterion-dev libarpack2-dev
@@ -53,7 +56,7 @@ GALLOP   := $(BUILD)/gallop
 TESTBIN  := $(BUILD)/test_gallop
 JOBS     ?= 2
 
-.PHONY: all demo test paper publish bench docs deps clean install uninstall sundials-opt FORCE
+.PHONY: all demo test paper publish bench docs dist deps clean install uninstall sundials-opt FORCE
 BENCHBIN := $(BUILD)/bench_gallop
 all: $(GALLOP)
 
@@ -73,13 +76,16 @@ $(BUILD)/%.o: %.c
 $(BUILD)/libgallop.a: $(LIB_OBJ)
 	$(AR) rcs $@ $^
 
-# Version, commit and data directory: rebuilt only when one of them changes.
+# Version and commit (cli_version.o), data directory (model_read.o): each
+# object is rebuilt only when its value changes (the stamp files hold them).
 $(BUILD)/version.stamp: FORCE
-	@mkdir -p $(BUILD); v='$(VERSION) $(GALLOP_GIT) $(DATADIR) $(SUNDIALS_DIR)'; \
+	@mkdir -p $(BUILD); v='$(VERSION) $(GALLOP_GIT) $(SUNDIALS_DIR)'; \
 	  [ -f $@ ] && [ "$$(cat $@)" = "$$v" ] || echo "$$v" > $@
+$(BUILD)/datadir.stamp: FORCE
+	@mkdir -p $(BUILD); v='$(DATADIR)'; [ -f $@ ] && [ "$$(cat $@)" = "$$v" ] || echo "$$v" > $@
 $(BUILD)/src/cli/cli_version.o: $(BUILD)/version.stamp
 $(BUILD)/src/cli/cli_version.o: CFLAGS += -DGALLOP_VERSION='"$(VERSION)"' -DGALLOP_GIT='"$(GALLOP_GIT)"'
-$(BUILD)/src/model/model_read.o: $(BUILD)/version.stamp
+$(BUILD)/src/model/model_read.o: $(BUILD)/datadir.stamp
 $(BUILD)/src/model/model_read.o: CFLAGS += -DGALLOP_DATADIR='"$(DATADIR)"'
 
 $(GALLOP): $(CLI_OBJ) $(BUILD)/libgallop.a
@@ -145,6 +151,15 @@ publish:
 	cp $(OUT)/paper/*.csv $(OUT)/paper/*.meta $(OUT)/paper/*.png $(OUT)/paper/*.gp results/ 2>/dev/null || true
 	@if [ -f $(OUT)/bench/results.csv ]; then cp $(OUT)/bench/results.csv bench/; fi
 	@echo "published into results/ (and bench/): review git diff, then commit"
+
+# A source tarball of HEAD that knows its commit (.gallop-commit), in $(OUT).
+dist:
+	@mkdir -p $(OUT)/dist/gallop-$(VERSION)
+	git archive --format=tar --prefix=gallop-$(VERSION)/ -o $(OUT)/gallop-$(VERSION).tar HEAD
+	git rev-parse --short=12 HEAD > $(OUT)/dist/gallop-$(VERSION)/.gallop-commit
+	tar -rf $(OUT)/gallop-$(VERSION).tar -C $(OUT)/dist gallop-$(VERSION)/.gallop-commit
+	gzip -f $(OUT)/gallop-$(VERSION).tar
+	@echo "$(OUT)/gallop-$(VERSION).tar.gz"
 
 # docs/verification.md's generated block, from the test output (tests/cli).
 docs:

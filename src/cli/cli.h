@@ -38,6 +38,14 @@ gallop_model *cli_read_model(const char *path);
  * the model and the library versions.  NULL (with a message) on failure. */
 FILE *cli_csv_open(const char *path, const char *header, int argc, char **argv);
 
+/* 0 if value is set, else 2 after "gallop CMD: OPT is required (usage...)". */
+int cli_require(const cli_command *c, const char *opt, const void *value);
+
+/* The wind speeds A, A + S, ..., B of a --wind-range A:B[:S] that a sweep
+ * needs (given, 0 <= A <= B, S > 0; S defaults to default_step); 0, or 2
+ * after a message. */
+int cli_sweep_range(const cli_command *c, const cli_range *r, double default_step, double *A, double *B, double *S);
+
 /* Append `key = value` to path's .meta file (e.g. the units of the columns). */
 void cli_meta_add(const char *path, const char *key, const char *value);
 

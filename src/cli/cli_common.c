@@ -127,6 +127,26 @@ void cli_meta_add(const char *path, const char *key, const char *value)
   fclose(g);
 }
 
+int cli_require(const cli_command *c, const char *opt, const void *value)
+{
+  if (value) return 0;
+  fprintf(stderr, "gallop %s: %s is required (usage: gallop %s %s)\n", c->name, opt, c->name, c->synopsis);
+  return 2;
+}
+
+int cli_sweep_range(const cli_command *c, const cli_range *r, double default_step, double *A, double *B, double *S)
+{
+  if (!r->given) return cli_require(c, "--wind-range", NULL);
+  *A = r->a;
+  *B = r->b;
+  *S = r->has_step ? r->s : default_step;
+  if (!(*S > 0) || *B < *A || *A < 0) {
+    fprintf(stderr, "gallop %s: --wind-range must be A:B[:STEP] with 0 <= A <= B, STEP > 0\n", c->name);
+    return 2;
+  }
+  return 0;
+}
+
 modes_method cli_eigensolver(const char *val)
 {
   const int m = val ? modes_method_parse(val) : -1;

@@ -161,10 +161,7 @@ static int cmd_compare(int argc, char **argv)
   double W = args.W, J = args.J;
   const double duration = args.duration, output_step = args.output_step, atol_scale = args.atol_scale;
   const int repeat = args.repeat, max_order = args.max_order;
-  if (isnan(duration)) {
-    fprintf(stderr, "gallop compare: --duration is required (usage: gallop compare %s)\n", cli_cmd_compare.synopsis);
-    return 2;
-  }
+  if (cli_require(&cli_cmd_compare, "--duration", isnan(duration) ? NULL : &duration)) return 2;
   if (!(duration > 0.0) || !(output_step > 0.0) || !(atol_scale > 0.0) || repeat < 1) {
     fprintf(stderr, "gallop compare: --duration, --output-step and --atol-scale must be > 0, --repeat >= 1\n");
     return 2;

@@ -69,10 +69,7 @@ static int cmd_modes(int argc, char **argv)
   double W = a.W;
   const int count = a.count, undamped = a.undamped;
   const modes_method method = cli_eigensolver(a.eigensolver);
-  if (!out) {
-    fprintf(stderr, "gallop modes: --out FILE is required (usage: gallop modes %s)\n", cli_cmd_modes.synopsis);
-    return 2;
-  }
+  if (cli_require(&cli_cmd_modes, "--out", out)) return 2;
   gallop_model *m = cli_read_model(model_path);
   if (!m) return 1;
   if (isnan(W)) W = m->wind_speed;

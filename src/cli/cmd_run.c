@@ -93,10 +93,9 @@ static int cmd_run(int argc, char **argv)
   o.max_step = a.max_step;
   o.max_steps = a.max_steps;
   o.max_order = a.max_order;
-  if (!out || isnan(o.duration)) {
-    fprintf(stderr, "gallop run: --duration and --out are required (usage: gallop run %s)\n", cli_cmd_run.synopsis);
+  if (cli_require(&cli_cmd_run, "--duration", isnan(o.duration) ? NULL : &o.duration) ||
+      cli_require(&cli_cmd_run, "--out", out))
     return 2;
-  }
   if (!(o.duration > 0.0) || !(o.output_step > 0.0) || !(o.rtol > 0.0) || !(o.atol > 0.0)) {
     fprintf(stderr, "gallop run: --duration, --output-step, --rtol and --atol must be > 0\n");
     return 2;

@@ -34,16 +34,9 @@ static int cmd_stability(int argc, char **argv)
   CLI_PARSE(&cli_cmd_stability, argc, argv, &a, &model_path);
   const char *out = a.out;
   const modes_method method = cli_eigensolver(a.eigensolver);
-  if (!out || !a.range.given) {
-    fprintf(stderr, "gallop stability: --wind-range and --out are required (usage: gallop stability %s)\n",
-            cli_cmd_stability.synopsis);
+  double A, B, S;
+  if (cli_require(&cli_cmd_stability, "--out", out) || cli_sweep_range(&cli_cmd_stability, &a.range, 0.25, &A, &B, &S))
     return 2;
-  }
-  const double A = a.range.a, B = a.range.b, S = a.range.has_step ? a.range.s : 0.25;
-  if (!(S > 0) || B < A || A < 0) {
-    fprintf(stderr, "gallop stability: --wind-range must be A:B[:STEP] with 0 <= A <= B, STEP > 0\n");
-    return 2;
-  }
   gallop_model *m = cli_read_model(model_path);
   if (!m) return 1;
   char err[1024];

@@ -125,16 +125,9 @@ static int cmd_sweep(int argc, char **argv)
   o.rtol = a.rtol;
   o.atol = a.atol;
   o.cycles = a.cycles;
-  if (!out || !a.range.given) {
-    fprintf(stderr, "gallop sweep: --wind-range and --out are required (usage: gallop sweep %s)\n",
-            cli_cmd_sweep.synopsis);
+  double A, B, S;
+  if (cli_require(&cli_cmd_sweep, "--out", out) || cli_sweep_range(&cli_cmd_sweep, &a.range, 1.0, &A, &B, &S))
     return 2;
-  }
-  const double A = a.range.a, B = a.range.b, S = a.range.has_step ? a.range.s : 1.0;
-  if (!(S > 0) || B < A || A < 0) {
-    fprintf(stderr, "gallop sweep: --wind-range must be A:B[:STEP] with 0 <= A <= B, STEP > 0\n");
-    return 2;
-  }
   const int up = !strcmp(direction, "up") || !strcmp(direction, "both");
   const int down = !strcmp(direction, "down") || !strcmp(direction, "both");
   if (!up && !down) { fprintf(stderr, "gallop sweep: --direction must be up, down or both\n"); return 2; }

@@ -16,9 +16,8 @@
 typedef struct {
   FILE *f;
   int node;
-  int progress;
-  double stop;
-  int total;
+  double start, stop;
+  progress pr;
 } range_writer;
 
 static int write_range_point(gallop_system *s, const double *q, const cont_point *pt, void *user)
@@ -31,8 +30,9 @@ static int write_range_point(gallop_system *s, const double *q, const cont_point
   fprintf(w->f, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d\n", pt->mu, cable_swing_deg(s, q, w->node),
           cable_twist_deg(s, q, w->node), rel[1], rel[2], cs.max_tension, pt->newton_iters);
   fflush(w->f);   /* what is computed stays on disk if a later point fails */
-  if (pt->fold) fprintf(stderr, "gallop static: fold passed between the previous point and W = %g m/s\n", pt->mu);
-  if (w->progress) fprintf(stderr, "\rcontinuation: W = %7.3f m/s (%d points)", pt->mu, pt->index + 1);
+  if (pt->fold) progress_note(&w->pr, "gallop static: fold passed between the previous point and W = %g m/s\n", pt->mu);
+  progress_update(&w->pr, w->stop != w->start ? (pt->mu - w->start) / (w->stop - w->start) : 1.0,
+                  "continuation W = %.3f m/s (%d points)", pt->mu, pt->index + 1);
   return 0;
 }
 
@@ -48,12 +48,13 @@ int static_wind_range(gallop_system *s, double a, double b, double step, cont_me
   o.start = a;
   o.stop = b;
   o.step = step;
-  range_writer w = { f, cable_midspan_node(s->model), cli_progress_enabled(), b, 0 };
+  range_writer w = { .f = f, .node = cable_midspan_node(s->model), .start = a, .stop = b };
+  progress_start(&w.pr, "gallop static", 1.0);
   double *q = calloc((size_t)s->nq, sizeof *q);
   cont_result res;
   int rc = cont_initial_state(s, q, &o, &res);
   if (rc == 0) rc = continuation_run(s, q, &o, write_range_point, &w, &res);
-  if (w.progress) fputc('\n', stderr);
+  progress_end(&w.pr);
   fclose(f);
   printf("method = %s\n", method == CONT_NATURAL ? "natural" : "arclength");
   printf("points = %d\n", res.points);
