@@ -163,7 +163,7 @@ dist:
 
 # docs/verification.md's generated block, from the test output (tests/cli).
 docs:
-	scripts/verification_numbers.sh $(BUILD)/test_output.txt docs/verification.md
+	scripts/verification_numbers.sh docs/verification.md $(BUILD)/test_output.txt $(BUILD)/cli_numbers.txt
 
 # Installs the binary, the man page written from the option tables, the
 # models and aerodynamic tables (share/gallop/models, with their relative

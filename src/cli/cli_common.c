@@ -103,8 +103,9 @@ FILE *cli_csv_open(const char *path, const char *header, int argc, char **argv)
   snprintf(meta, sizeof meta, "%s.meta", path);
   FILE *g = fopen(meta, "w");
   if (g) {
-    fprintf(g, "file = %s\ncommand =", path);
-    for (int i = 0; i < argc; i++) fprintf(g, " %s", argv[i]);
+    /* "gallop", not argv[0]: where the binary lives is not part of the run */
+    fprintf(g, "file = %s\ncommand = gallop", path);
+    for (int i = 1; i < argc; i++) fprintf(g, " %s", argv[i]);
     fprintf(g, "\n");
     if (set_count) {
       fprintf(g, "overrides =");

@@ -273,9 +273,9 @@ static void roff(FILE *f, const char *s)
 static void man_opts(FILE *f, const cli_option *t)
 {
   for (; t && t->name; t++) {
-    fputs(".TP\n.B ", f);
+    fputs(t->arg ? ".TP\n.BI " : ".TP\n.B ", f);
     roff(f, t->name);
-    if (t->arg) { fputs(" \"\" \" ", f); roff(f, t->arg); fputs("\"", f); }
+    if (t->arg) { fputs(" \" ", f); roff(f, t->arg); fputs("\"", f); }
     fputs("\n", f);
     if (t->flags & CLI_DEPRECATED) fputs("(deprecated) ", f);
     for (const char *p = t->help; *p; p++) {

@@ -24,6 +24,7 @@ root=$(cd "$here/../.." && pwd)
 G=${GALLOP:-build/gallop}
 case $G in /*) ;; *) G=$root/$G ;; esac
 T=$(mktemp -d /tmp/gallop_cli.XXXXXX)
+numbers=${CLI_NUMBERS:-$root/build/cli_numbers.txt}
 trap 'rm -rf "$T"' EXIT
 pass=0 fail=0
 ok() { pass=$((pass + 1)); echo "ok   $*"; }
@@ -72,7 +73,7 @@ for c in $cmds; do
   # every option of `COMMAND --help` in the man page's section of COMMAND, and back
   "$G" "$c" --help | sed -n '/^options:$/,/^$/p' | grep -oE '^  --[a-z-]+' | tr -d ' ' | sort > "$T/h"
   awk -v c="$c" '/^\.S[SH]/ { on = ($0 ~ "^\\.SS \"gallop " c " ") } on && prev == ".TP" { print } { prev = $0 }' "$T/gallop.1" \
-    | grep -oE '^\.B \\-\\-[a-z\\-]+' | sed -e 's/^\.B //' -e 's/\\-/-/g' | sort > "$T/m"
+    | grep -oE '^\.BI? \\-\\-[a-z\\-]+' | sed -e 's/^\.BI* //' -e 's/\\-/-/g' | sort > "$T/m"
   if [ -s "$T/h" ] || [ "$c" = check ]; then
     cmp -s "$T/h" "$T/m" && ok "$c: --help and the man page list the same $(wc -l < "$T/h") options" \
       || { bad "$c: --help and the man page differ"; diff "$T/h" "$T/m" | head -5; }
@@ -144,6 +145,19 @@ grep -q '^units = ' "$T/cmp/c.csv.meta" && ok "compare: units in the .meta" || b
 grep -q "set title \"S1.cfg, W = 10 m/s, J = 0 kg m^2/m" "$T/cmp/c.csv.gp" && grep -q "only IDA integrates the paper's DAE" "$T/cmp/c.csv.gp" \
   && grep -q "sprintf('rtol" "$T/cmp/c.csv.gp" && ok "compare: figure title, DAE note and rtol labels" \
   || bad "compare: figure script lacks title, note or labels"
+
+# 5c. figures for docs/verification.md (scripts/verification_numbers.sh
+#     reads $CLI_NUMBERS): the assembled Jacobians of S1-S3 at 12 m/s
+#     against central finite differences, through the documented CLI check
+: > "$numbers"
+for s in S1 S2 S3; do
+  if "$G" static "$root/models/benchmark/$s.cfg" --wind 12 --check-jacobian > "$T/jc" 2>&1; then
+    ok "check-jacobian $s at 12 m/s"
+  else bad "check-jacobian $s at 12 m/s: $(grep jacobian_check "$T/jc")"; fi
+  awk -v s="$s" '/^jacobian_error_dF_d(q|qdot|W) = / { v[$1] = $3 }
+    END { printf "assembled Jacobian %s at 12 m/s, relative error against central FD: dF/dq %s, dF/dqdot %s, dF/dW %s\n",
+          s, v["jacobian_error_dF_dq"], v["jacobian_error_dF_dqdot"], v["jacobian_error_dF_dW"] }' "$T/jc" >> "$numbers"
+done
 
 # 6. make install / uninstall into a DESTDIR
 if make -s -C "$root" install DESTDIR="$T/dest" > "$T/inst.log" 2>&1; then
