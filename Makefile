@@ -43,7 +43,8 @@ GALLOP_GIT := $(shell if [ "$$(git -C $(CURDIR) rev-parse --show-toplevel 2>/dev
               elif [ -f $(CURDIR)/.gallop-commit ]; then cat $(CURDIR)/.gallop-commit; \
               else echo 'unknown (no git)'; fi | tr -d '\n')
 DEBS     := gcc libc6-dev libsundials-dev libsuitesparse-dev libnlopt-dev liblapack-dev libconfig-dev \
-            libgsl-dev gnuplot-nox libcriterion-dev libarpack2-dev
+            libgsl-dev gnuplot-nox libcriterion-dev libarpack2-dev \
+            python3-meshio
 
 LIB_SRC  := $(filter-out src/cli/%,$(wildcard src/*/*.c))
 LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/%.o)
@@ -148,7 +149,7 @@ paper: deps
 # link (results/, bench/results.csv): on purpose only, then commit.
 publish:
 	@[ -d $(OUT)/paper ] || { echo "publish: run make paper first" >&2; exit 1; }
-	cp $(OUT)/paper/*.csv $(OUT)/paper/*.meta $(OUT)/paper/*.png $(OUT)/paper/*.gp results/ 2>/dev/null || true
+	find $(OUT)/paper -maxdepth 1 -type f -exec cp {} results/ \;
 	@if [ -f $(OUT)/bench/results.csv ]; then cp $(OUT)/bench/results.csv bench/; fi
 	@echo "published into results/ (and bench/): review git diff, then commit"
 

@@ -108,6 +108,10 @@ say "drawing the figures (gnuplot)"
 for gp in fig2 fig3 fig_growth fig4; do
   (cd "$out" && gnuplot "$OLDPWD/scripts/$gp.gp")
 done
+say "S1 at 10 m/s: support loads, tensions, envelope and mode shapes (scripts/loads_s1.sh)"
+GALLOP="$GALLOP" scripts/loads_s1.sh "$out"
+say "S1 at 10 m/s: the animated GIF (scripts/gif_s1.sh)"
+GALLOP="$GALLOP" scripts/gif_s1.sh "$out"
 rm -rf "$tmp"
 say "done in $(( $(date +%s) - start )) s"
 echo "make paper took $(( $(date +%s) - start )) s"

@@ -25,6 +25,8 @@ int cli_add_set(const char *kv);
 /* Make sure path can be written before anything is computed: create its
  * missing directories; 0, or 1 after a message naming the path (and cmd). */
 int cli_output_check(const char *cmd, const char *path);
+/* The same for a directory the command writes into (created if missing). */
+int cli_output_dir_check(const char *cmd, const char *dir);
 
 /* The version block of --version and of every .meta file: `name = value`
  * lines for gallop (version, git commit) and the libraries in use. */

@@ -118,6 +118,19 @@ FILE *cli_csv_open(const char *path, const char *header, int argc, char **argv)
   return f;
 }
 
+int cli_output_dir_check(const char *cmd, const char *dir)
+{
+  char probe[4096], bad[4096] = ".";
+  snprintf(probe, sizeof probe, "%s/x", dir);
+  struct stat st;
+  if (make_parents(probe, bad, sizeof bad) || stat(dir, &st) || !S_ISDIR(st.st_mode) || access(dir, W_OK | X_OK)) {
+    fprintf(stderr, "gallop %s: cannot write into the directory %s: %s\n", cmd, dir,
+            errno ? strerror(errno) : "not a directory");
+    return 1;
+  }
+  return 0;
+}
+
 void cli_meta_add(const char *path, const char *key, const char *value)
 {
   char meta[4096];

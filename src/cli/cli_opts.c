@@ -196,9 +196,9 @@ int cli_parse(const cli_command *c, int argc, char **argv, void *args, const cha
   }
   /* every named output, before anything is computed */
   for (const cli_option *o = c->opts; o && o->name; o++)
-    if ((o->flags & CLI_OUTPUT) && o->kind == CLI_STRING) {
+    if ((o->flags & (CLI_OUTPUT | CLI_OUTDIR)) && o->kind == CLI_STRING) {
       const char *path = *(const char **)((char *)args + o->offset);
-      if (path && cli_output_check(cmd, path)) return 1;
+      if (path && (o->flags & CLI_OUTDIR ? cli_output_dir_check(cmd, path) : cli_output_check(cmd, path))) return 1;
     }
   return 0;
 }

@@ -29,8 +29,9 @@
  *
  * Every command also takes the common options (cli_common_opts): --set
  * KEY=VALUE, --ice-angle DEG (= --set ice.angle=DEG) and --help.  Options
- * flagged CLI_OUTPUT name files: their directory is created and checked for
- * writability before the command computes anything.
+ * flagged CLI_OUTPUT name files (CLI_OUTDIR: directories): their directory
+ * is created and checked for writability before the command computes
+ * anything.
  */
 #ifndef GALLOP_CLI_OPTS_H
 #define GALLOP_CLI_OPTS_H
@@ -57,7 +58,8 @@ typedef struct {
 
 enum {
   CLI_OUTPUT = 1,      /* a file the command writes: checked before computing */
-  CLI_DEPRECATED = 2   /* accepted, listed as deprecated */
+  CLI_DEPRECATED = 2,  /* accepted, listed as deprecated */
+  CLI_OUTDIR = 4       /* a directory the command writes into: created and checked */
 };
 
 typedef struct {

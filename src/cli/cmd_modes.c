@@ -19,6 +19,7 @@
 #include "../analysis/stability.h"
 #include "../model/irvine.h"
 #include "cli.h"
+#include "out_modes.h"
 
 /* Irvine's frequency of a mode named family-n, or NAN. */
 static double irvine_hz(const gallop_model *m, const char *name)
@@ -41,8 +42,8 @@ static double irvine_hz(const gallop_model *m, const char *name)
 }
 
 typedef struct {
-  const char *out, *eigensolver;
-  double W;
+  const char *out, *eigensolver, *shapes, *names, *vtk;
+  double W, vtk_amp;
   int count, undamped;
 } modes_args;
 
@@ -57,15 +58,23 @@ static const cli_option modes_opts[] = {
   { "--eigensolver", "auto|dense|arnoldi", CLI_STRING, offsetof(modes_args, eigensolver), 0, EIGENSOLVER_HELP },
   { "--out", "FILE", CLI_STRING, offsetof(modes_args, out), CLI_OUTPUT,
     "write index,frequency_hz,damping_ratio,growth_rate,type (required)" },
+  { "--shapes", "FILE", CLI_STRING, offsetof(modes_args, shapes), CLI_OUTPUT,
+    "mode,type,frequency_hz,node,x0,ux_re,ux_im,...,rz_im" },
+  { "--modes", "NAME,...", CLI_STRING, offsetof(modes_args, names), 0,
+    "the modes of --shapes/--vtk (default: the --count first)" },
+  { "--vtk", "DIR", CLI_STRING, offsetof(modes_args, vtk), CLI_OUTDIR, "DIR/mode_NAME.pvd: each mode animated by phase" },
+  { "--vtk-amplitude", "A", CLI_DOUBLE, offsetof(modes_args, vtk_amp), 0,
+    "largest translation in the VTK frames, m (default 1)" },
   CLI_END
 };
 
 static int cmd_modes(int argc, char **argv)
 {
-  modes_args a = { NULL, "auto", NAN, 12, 0 };
+  modes_args a = { NULL, "auto", NULL, NULL, NULL, NAN, 1.0, 12, 0 };
   const char *model_path;
   CLI_PARSE(&cli_cmd_modes, argc, argv, &a, &model_path);
-  const char *out = a.out;
+  const char *out = a.out, *shapes = a.shapes, *names = a.names, *vtk = a.vtk;
+  const double vtk_amp = a.vtk_amp;
   double W = a.W;
   const int count = a.count, undamped = a.undamped;
   const modes_method method = cli_eigensolver(a.eigensolver);
@@ -121,6 +130,16 @@ static int cmd_modes(int argc, char **argv)
       printf(")\n");
     }
     if (f && fclose(f)) status = 1;
+    if (shapes || vtk) {
+      int *which = malloc((size_t)(mr.nmodes > 0 ? mr.nmodes : 1) * sizeof *which);
+      const int nw = which ? out_modes_select(&mr, names, count, which) : -1;
+      if (nw < 0) status = 2;
+      else {
+        if (shapes && out_modes_shapes(shapes, c->s, &mr, which, nw, argc, argv)) status = 1;
+        if (vtk && out_modes_vtk(vtk, c->s, c->q, &mr, which, nw, vtk_amp)) status = 1;
+      }
+      free(which);
+    }
     modes_result_free(&mr);
   }
   stability_free(c);

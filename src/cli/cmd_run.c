@@ -9,6 +9,9 @@
  *         keeps its history.
  *   stdout `name = value unit` lines: the set-up (integrator, equations,
  *         damping, perturbation, tolerances) and the solver statistics.
+ *   --stations, --forces, --fields, --envelope, --vtk: out_stations.h and
+ *         out_run.h, fed by the same output callback; the summary's tension
+ *         and support-reaction extremes come from out_run.h too.
  *
  * Start: the still-air equilibrium (where the model's Rayleigh damping is
  * fitted), continued to W (stability.h), plus the real motion at t = 0 of
@@ -28,11 +31,14 @@
 #include "../analysis/dynamics.h"
 #include "../analysis/stability.h"
 #include "cli.h"
+#include "out_run.h"
+#include "out_stations.h"
 
 typedef struct {
-  const char *out, *integrator, *perturb;
+  const char *out, *integrator, *perturb, *stations;
   double W, J, duration, rtol, atol, output_step, max_step;
   int max_steps, max_order;
+  out_run_paths xp;
 } run_args;
 
 static const cli_option run_opts[] = {
@@ -53,12 +59,24 @@ static const cli_option run_opts[] = {
   { "--max-steps", "N", CLI_INT, offsetof(run_args, max_steps), 0,
     "internal steps allowed per output step (default 100000)" },
   { "--max-order", "K", CLI_INT, offsetof(run_args, max_order), 0, "BDF order limit of ida and cvode (default 5)" },
+  { "--stations", "X1,X2,...", CLI_STRING, offsetof(run_args, stations), 0,
+    "the CSV at these points, m along the span, instead of l/4, l/2:\nt,y_X,z_X,twist_X_deg,..." },
+  { "--forces", "FILE", CLI_STRING, offsetof(run_args, xp.forces), CLI_OUTPUT,
+    "t,axial_E...,supportK_fx..._mz: element axial forces and support\nreactions (global axes) at every row" },
+  { "--fields", "FILE", CLI_STRING, offsetof(run_args, xp.fields), CLI_OUTPUT,
+    "t,ux_N,uy_N,uz_N,rx_N,ry_N,rz_N for every node N" },
+  { "--envelope", "FILE", CLI_STRING, offsetof(run_args, xp.envelope), CLI_OUTPUT,
+    "per node over t >= settle: peak-to-peak y, z and the best-fit ellipse\nof the y-z orbit" },
+  { "--settle", "T", CLI_DOUBLE, offsetof(run_args, xp.settle), 0, "start of the envelope's window, s (default T/2)" },
+  { "--vtk", "DIR", CLI_STRING, offsetof(run_args, xp.vtk), CLI_OUTDIR, "ParaView series DIR/run.pvd, one frame per row" },
   CLI_END
 };
 
 typedef struct {
   FILE *f;
   dyn_stations st;
+  const station_set *chosen;  /* --stations, or NULL: st */
+  out_run *extra;             /* forces, fields, envelope, VTK, peaks */
   double maxabs[5];
   double duration;
   progress pr;
@@ -69,8 +87,10 @@ static int run_row(void *ctx, double t, const double *y)
   run_output *ro = ctx;
   double h[5];
   dyn_stations_eval(&ro->st, y, h);
-  fprintf(ro->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t, h[0], h[1], h[2], h[3], h[4]);
+  if (ro->chosen) station_set_row(ro->chosen, ro->f, t, y);
+  else fprintf(ro->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t, h[0], h[1], h[2], h[3], h[4]);
   fflush(ro->f);
+  out_run_row(ro->extra, t, y);
   for (int k = 0; k < 5; k++) ro->maxabs[k] = fmax(ro->maxabs[k], fabs(h[k]));
   progress_update(&ro->pr, t, "t = %.2f of %.2f s", t, ro->duration);
   return 0;
@@ -80,11 +100,12 @@ static int cmd_run(int argc, char **argv)
 {
   dyn_options o;
   dyn_options_default(&o);
-  run_args a = { NULL, "ida", NULL, NAN, NAN, NAN, o.rtol, o.atol, o.output_step, o.max_step, (int)o.max_steps,
-                 o.max_order };
+  run_args a = { NULL, "ida", NULL, NULL, NAN, NAN, NAN, o.rtol, o.atol, o.output_step, o.max_step,
+                 (int)o.max_steps, o.max_order, { NULL, NULL, NULL, NULL, NAN } };
   const char *model_path;
   CLI_PARSE(&cli_cmd_run, argc, argv, &a, &model_path);
-  const char *out = a.out, *integrator = a.integrator, *perturb = a.perturb;
+  const char *out = a.out, *integrator = a.integrator, *perturb = a.perturb, *stations = a.stations;
+  out_run_paths xp = a.xp;
   double W = a.W, J = a.J;
   o.duration = a.duration;
   o.rtol = a.rtol;
@@ -119,6 +140,11 @@ static int cmd_run(int argc, char **argv)
   dyn_problem p;
   memset(&p, 0, sizeof p);
   FILE *f = NULL;
+  station_set chosen;
+  memset(&chosen, 0, sizeof chosen);
+  out_run extra;
+  memset(&extra, 0, sizeof extra);
+  int extra_open = 0;
   if (stability_move_to(c, W)) {
     fprintf(stderr, "gallop run: static equilibrium at W = %g m/s: %s\n", W, c->err);
     status = 1;
@@ -168,8 +194,11 @@ static int cmd_run(int argc, char **argv)
     status = 1;
     goto done;
   }
-  f = cli_csv_open(out, "t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg", argc, argv);
+  if (stations && (status = station_set_init(&chosen, s, c->q, stations))) goto done;
+  f = cli_csv_open(out, stations ? chosen.header : "t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg", argc, argv);
   if (!f) { status = 1; goto done; }
+  extra_open = 1;
+  if (out_run_open(&extra, s, W, o.duration, &xp, argc, argv)) { status = 1; goto done; }
 
   printf("model = %s\n", m->path);
   printf("integrator = %s\n", T->name);
@@ -191,9 +220,15 @@ static int cmd_run(int argc, char **argv)
   run_output ro;
   memset(&ro, 0, sizeof ro);
   ro.f = f;
+  ro.chosen = stations ? &chosen : NULL;
+  ro.extra = &extra;
   dyn_stations_init(&ro.st, s, c->q);
   ro.duration = o.duration;
-  printf("stations = node %d (quarter span), node %d (midspan)\n", ro.st.quarter, ro.st.mid);
+  if (stations)
+    for (int k = 0; k < chosen.n; k++)
+      printf("station_%g = node %d, static twist %.6f deg\n", chosen.xreq[k], chosen.node[k], chosen.twist0[k]);
+  else
+    printf("stations = node %d (quarter span), node %d (midspan)\n", ro.st.quarter, ro.st.mid);
   printf("static_twist_mid = %.6f deg\n", ro.st.twist0_deg);
   printf("rtol = %.3g\n", o.rtol);
   printf("atol = %.3g (every component)\n", o.atol);
@@ -232,6 +267,8 @@ static int cmd_run(int argc, char **argv)
   printf("max_abs_twist_mid = %.6f deg\n", ro.maxabs[4]);
 
 done:
+  if (extra_open && out_run_close(&extra, stdout)) status = status ? status : 1;
+  station_set_free(&chosen);
   if (f && fclose(f)) status = status ? status : 1;
   dyn_problem_free(&p);
   free(dq);

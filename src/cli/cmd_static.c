@@ -10,8 +10,10 @@
 
 #include "../analysis/cable_measures.h"
 #include "../analysis/static_solve.h"
+#include "../io/vtk_write.h"
 #include "../system/jacobian_check.h"
 #include "cli.h"
+#include "out_forces.h"
 #include "static_paths.h"
 
 /* Tolerance on the relative FD error that --check-jacobian calls a pass. */
@@ -80,7 +82,7 @@ static int check_jacobian(gallop_system *s, const double *q, double W)
 }
 
 typedef struct {
-  const char *nodes, *out, *method;
+  const char *nodes, *out, *method, *vtk;
   int steps, check;
   double W, profile;
   cli_range range;
@@ -101,15 +103,17 @@ static const cli_option static_opts[] = {
   { "--profile", "W", CLI_DOUBLE, offsetof(static_args, profile), 0,
     "with --out: x,swing_deg,twist_deg,y,z along the span at wind speed W" },
   { "--out", "FILE", CLI_STRING, offsetof(static_args, out), CLI_OUTPUT, "the CSV of --wind-range or --profile" },
+  { "--vtk", "DIR", CLI_STRING, offsetof(static_args, vtk), CLI_OUTDIR,
+    "ParaView series DIR/static.pvd of the equilibrium (the summary also\ngives each support's reaction)" },
   CLI_END
 };
 
 static int cmd_static(int argc, char **argv)
 {
-  static_args a = { NULL, NULL, "natural", -1, 0, NAN, NAN, CLI_RANGE_UNSET };
+  static_args a = { NULL, NULL, "natural", NULL, -1, 0, NAN, NAN, CLI_RANGE_UNSET };
   const char *model_path;
   CLI_PARSE(&cli_cmd_static, argc, argv, &a, &model_path);
-  const char *nodes_path = a.nodes, *out = a.out;
+  const char *nodes_path = a.nodes, *out = a.out, *vtk = a.vtk;
   const int check = a.check, steps = a.steps;
   double W = a.W;
   const double profile = a.profile;
@@ -174,9 +178,24 @@ static int cmd_static(int argc, char **argv)
     system_node_motion(s, q, tip, u, rv);
     printf("last_node_displacement = %.9g %.9g %.9g m\n", u[0], u[1], u[2]);
   }
+  {
+    reactions rx;
+    double *R = NULL;
+    if (reactions_init(&rx, s) == 0 && (R = malloc(6 * (size_t)(rx.nsup + 1) * sizeof *R))) {
+      const gallop_params pr = { W, res.lambda };
+      reactions_eval(&rx, q, NULL, pr, R);
+      out_reactions_print(stdout, &rx, R);
+    }
+    free(R);
+    reactions_free(&rx);
+  }
   int status = rc ? 1 : 0;
   if (nodes_path && write_nodes(nodes_path, s, q, argc, argv)) status = 1;
   if (check && check_jacobian(s, q, W)) status = 1;
+  if (vtk) {
+    char verr[600];
+    if (vtk_write_state(vtk, "static", s, q, verr, sizeof verr)) { fprintf(stderr, "gallop static: %s\n", verr); status = 1; }
+  }
   free(q);
   system_free(s);
   model_free(m);

@@ -44,7 +44,11 @@ run() {
 # 1. the documented commands
 doc_cmds() {
   for f in "$root/README.md" "$root/docs/cli.md"; do
-    awk '/^```sh/ { on = 1; next } /^```/ { on = 0 } on && /^build\/gallop / { sub(/[ \t]+#.*$/, ""); print }' "$f"
+    # a command continued with a trailing backslash is joined into one line
+    awk '/^```sh/ { on = 1; next } /^```/ { on = 0 }
+         on && (cont || /^build\/gallop /) { sub(/[ \t]+#.*$/, ""); line = line $0
+           if (line ~ /\\$/) { sub(/[ \t]*\\$/, " ", line); cont = 1; next }
+           gsub(/[ \t]+/, " ", line); print line; line = ""; cont = 0 }' "$f"
   done
 }
 mkdir -p "$T/work"
