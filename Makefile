@@ -163,8 +163,12 @@ dist:
 	@echo "$(OUT)/gallop-$(VERSION).tar.gz"
 
 # docs/verification.md's generated block, from the test output (tests/cli).
+# (The Arnoldi tests log their figures only with --verbose: run them again so.)
 docs:
-	scripts/verification_numbers.sh docs/verification.md $(BUILD)/test_output.txt $(BUILD)/cli_numbers.txt
+	$(TESTBIN) --filter 'arpack/*' --verbose 2>&1 | sed -n 's/^\[----\] \(W = \|undamped\|Rayleigh\)/arpack: \1/p' \
+	  > $(BUILD)/arpack_numbers.txt
+	scripts/verification_numbers.sh docs/verification.md $(BUILD)/test_output.txt $(BUILD)/cli_numbers.txt \
+	  $(BUILD)/arpack_numbers.txt
 
 # Installs the binary, the man page written from the option tables, the
 # models and aerodynamic tables (share/gallop/models, with their relative
