@@ -112,11 +112,11 @@ demo: deps
 	@echo "demo done (CSV in $(OUT)/demo): the full study is 'make paper' (several minutes, see docs/results.md)"
 
 $(BENCHBIN): bench/bench.c $(BUILD)/libgallop.a
-	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS)
 
-# Performance on one core (not part of the tests): bench/results.csv and the
-# table for docs/performance.md.
-# bench/results.csv is written to $(OUT)/bench (make publish copies it).
+# Performance on one core (not part of the tests): the CSV and the tables of
+# docs/performance.md, written to $(OUT)/bench (make publish copies the CSV
+# to bench/results.csv).
 # With sundials-opt/prefix built (make sundials-opt), the 600 s IDA run is
 # measured again, in the same make bench, with a second binary linked
 # against the optimized SUNDIALS, and the ratio is printed and recorded.
@@ -132,7 +132,7 @@ bench: deps
 	else echo "bench: no optimized SUNDIALS (make sundials-opt): packaged library only"; fi
 
 $(BENCHBINOPT): bench/bench.c $(BUILD)/libgallop.a
-	$(CC) $(CFLAGS) -o $@ $^ -L$(SUNOPT)/lib -Wl,-rpath,$(SUNOPT)/lib $(LDLIBS)
+	$(CC) -I$(SUNOPT)/include $(CFLAGS) -o $@ $^ -L$(SUNOPT)/lib -Wl,-rpath,$(SUNOPT)/lib $(LDLIBS)
 
 # Debian's SUNDIALS 6.4.1 source package, built with -O3 and KLU into
 # sundials-opt/prefix (git-ignored; scripts/sundials_opt.sh says how).
