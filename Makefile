@@ -44,11 +44,31 @@ GALLOP_GIT := $(shell if [ "$$(git -C $(CURDIR) rev-parse --show-toplevel 2>/dev
               else echo 'unknown (no git)'; fi | tr -d '\n')
 DEBS     := gcc libc6-dev libsundials-dev libsuitesparse-dev libnlopt-dev liblapack-dev libconfig-dev \
             libgsl-dev gnuplot-nox libcriterion-dev libarpack2-dev \
-            python3-meshio
+            python3-meshio libopenmpi-dev openmpi-bin
 
 LIB_SRC  := $(filter-out src/cli/%,$(wildcard src/*/*.c))
 LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/%.o)
-CLI_OBJ  := $(patsubst %.c,$(BUILD)/%.o,$(wildcard src/cli/*.c))
+CLI_OBJ  := $(patsubst %.c,$(BUILD)/%.o,$(filter-out src/cli/study_mpi.c,$(wildcard src/cli/*.c)))
+
+# MPI for `gallop study` under mpirun (docs/study-format.md): on when mpicc
+# exists, off with `make MPI=0` (then gallop study runs serially only).  Only
+# src/cli/study_mpi.c includes mpi.h; gallop is linked with mpicc, the
+# library and the tests never see MPI.  Switching MPI rebuilds cmd_study.o.
+.DEFAULT_GOAL := all
+MPICC    ?= mpicc
+MPI      ?= $(if $(shell command -v $(MPICC) 2>/dev/null),1,0)
+GALLOP_LD := $(CC)
+ifeq ($(MPI),1)
+CLI_OBJ  += $(BUILD)/src/cli/study_mpi.o
+GALLOP_LD := $(MPICC)
+$(BUILD)/src/cli/study_mpi.o: src/cli/study_mpi.c
+	@mkdir -p $(dir $@)
+	$(MPICC) $(CFLAGS) -MMD -MP -c $< -o $@
+$(BUILD)/src/cli/cmd_study.o: CFLAGS += -DGALLOP_MPI
+endif
+$(BUILD)/src/cli/cmd_study.o: $(BUILD)/mpi-$(MPI).stamp
+$(BUILD)/mpi-$(MPI).stamp:
+	@mkdir -p $(BUILD) && rm -f $(BUILD)/mpi-*.stamp && touch $@
 TEST_SRC := $(wildcard tests/*.c)
 TEST_OBJ := $(TEST_SRC:%.c=$(BUILD)/%.o)
 DEPS     := $(LIB_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(TEST_OBJ:.o=.d)
@@ -89,11 +109,15 @@ $(BUILD)/src/cli/cli_version.o: CFLAGS += -DGALLOP_VERSION='"$(VERSION)"' -DGALL
 $(BUILD)/src/model/model_read.o: $(BUILD)/datadir.stamp
 $(BUILD)/src/model/model_read.o: CFLAGS += -DGALLOP_DATADIR='"$(DATADIR)"'
 
-$(GALLOP): $(CLI_OBJ) $(BUILD)/libgallop.a
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS)
+$(GALLOP): $(CLI_OBJ) $(BUILD)/libgallop.a $(BUILD)/mpi-$(MPI).stamp
+	$(GALLOP_LD) $(CFLAGS) $(LDFLAGS) -o $@ $(CLI_OBJ) $(BUILD)/libgallop.a $(LDLIBS)
+
+# The allocation wrappers of tests/test_reliability.c (malloc failure
+# injection) see the allocations of the tests and of libgallop.a.
+TEST_WRAP := -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc
 
 $(TESTBIN): $(TEST_OBJ) $(BUILD)/libgallop.a
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lcriterion $(LDLIBS)
+	$(CC) $(CFLAGS) $(LDFLAGS) $(TEST_WRAP) -o $@ $^ -lcriterion $(LDLIBS)
 
 # The Criterion suite, then the command-line layer (tests/cli: the commands
 # of README.md and docs/cli.md, --help of every command, make install into a
@@ -130,6 +154,8 @@ bench: deps
 	  $(MAKE) --no-print-directory $(BENCHBINOPT) && \
 	  scripts/bench_sundials_ratio.sh $(BENCHBIN) $(BENCHBINOPT) $(OUT)/bench/results.csv; \
 	else echo "bench: no optimized SUNDIALS (make sundials-opt): packaged library only"; fi
+	$(MAKE) --no-print-directory $(GALLOP)
+	GALLOP=$(GALLOP) bench/study.sh
 
 $(BENCHBINOPT): bench/bench.c $(BUILD)/libgallop.a
 	$(CC) -I$(SUNOPT)/include $(CFLAGS) -o $@ $^ -L$(SUNOPT)/lib -Wl,-rpath,$(SUNOPT)/lib $(LDLIBS)

@@ -140,7 +140,7 @@ Test(reactions, run_balances_inertia)
   gallop_system *s = sm.s;
   char err[256];
   double *dq = malloc((size_t)s->nq * sizeof *dq);
-  cr_assert_eq(dyn_mode_shape(s, sm.q, "out-of-plane-1", 0.5, dq, err, sizeof err), 0, "%s", err);
+  cr_assert_eq(dyn_sine_shape(s, sm.q, "out-of-plane-1", 0.5, dq, err, sizeof err), 0, "%s", err);
   dyn_problem p;
   cr_assert_eq(dyn_problem_init(&p, s, W, 0.0, sm.q, dq, NULL, err, sizeof err), 0, "%s", err);
   free(dq);

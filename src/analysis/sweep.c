@@ -20,9 +20,11 @@ const char *sweep_state_name(sweep_state s)
 
 void sweep_options_default(sweep_options *o)
 {
-  o->rtol = 1e-6;
-  o->atol = 1e-8;
-  o->output_step = 0.05;
+  dyn_options d;   /* the integration defaults are those of every run */
+  dyn_options_default(&d);
+  o->rtol = d.rtol;
+  o->atol = d.atol;
+  o->output_step = d.output_step;
   o->t_max = 3000.0;
   o->cycles = 5;
   o->tol = 2e-3;
@@ -30,6 +32,7 @@ void sweep_options_default(sweep_options *o)
   o->seed_amplitude = 0.01;
   o->qp_tol = 0.01;
   o->keep_cycles = 2;
+  o->interrupted = NULL;
 }
 
 struct sweep_ctx {
@@ -70,6 +73,7 @@ typedef struct {
   int dom;
   int seeded;               /* started from a seed                             */
   double *ylast;
+  int interrupted;          /* o->interrupted stopped the run                  */
 } monitor;
 
 static int push_sample(monitor *mo, double t, double y, double z)
@@ -220,6 +224,10 @@ static int decide(const sweep_options *o, const stream *s, sweep_state *state, i
 static int monitor_row(void *ctx, double t, const double *y)
 {
   monitor *mo = ctx;
+  if (mo->o->interrupted && mo->o->interrupted()) {
+    mo->interrupted = 1;
+    return 1;
+  }
   double h[5];
   dyn_stations_eval(&mo->st, y, h);
   memcpy(mo->ylast, y, (size_t)mo->c->n * sizeof *y);
@@ -244,6 +252,10 @@ static int monitor_row(void *ctx, double t, const double *y)
 
 sweep_ctx *sweep_create(gallop_model *m, const sweep_options *o, char *err, size_t errlen)
 {
+  if (o->cycles < 1 || o->cycles > SWEEP_MAX_CYCLES || o->keep_cycles < 0 || o->keep_cycles > SWEEP_MAX_CYCLES) {
+    snprintf(err, errlen, "sweep: cycles must lie within [1, %d] (got %d)", SWEEP_MAX_CYCLES, o->cycles);
+    return NULL;
+  }
   sweep_ctx *c = calloc(1, sizeof *c);
   if (!c) { snprintf(err, errlen, "sweep: out of memory"); return NULL; }
   c->o = *o;
@@ -297,7 +309,7 @@ static int seed(sweep_ctx *c, double W, char *err, size_t errlen)
     }
     modes_result_free(&mr);
   }
-  return dyn_mode_shape(s, c->sc->q, "in-plane-symmetric-1", amp, c->dq, err, errlen);
+  return dyn_sine_shape(s, c->sc->q, "in-plane-symmetric-1", amp, c->dq, err, errlen);
 }
 
 static void window_measures(const monitor *mo, const sweep_options *o, sweep_point *pt)
@@ -377,6 +389,9 @@ int sweep_speed(sweep_ctx *c, double W, int direction, sweep_point *pt, char *er
   if (rc) {
     snprintf(err, errlen, "W = %g m/s: %s", W, res.message);
     status = 1;
+  } else if (mo.interrupted) {
+    snprintf(err, errlen, "W = %g m/s, t = %.6g s", W, res.t);
+    status = 2;
   } else {
     pt->t_end = res.t;
     pt->steps = res.stats.steps;

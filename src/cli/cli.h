@@ -8,15 +8,17 @@
 
 #include <stdio.h>
 
-#include "../analysis/modes.h"
-#include "../model/model.h"
+#include "analysis/modes.h"
+#include "analysis/stability.h"
+#include "model/model.h"
 #include "cli_opts.h"
 #include "progress.h"
 
 /* The commands (each defined at the end of its cmd_NAME.c, listed in
  * cli_commands.c; cli_opts.h says how to add one). */
 extern const cli_command cli_cmd_check, cli_cmd_static, cli_cmd_modes, cli_cmd_stability, cli_cmd_onset,
-  cli_cmd_run, cli_cmd_compare, cli_cmd_sweep;
+  cli_cmd_run, cli_cmd_compare, cli_cmd_sweep, cli_cmd_study;
+int cmd_study(int argc, char **argv);   /* parses its own options (cmd_study.c) */
 
 /* Keep one `--set KEY=VALUE` override (the parser calls it, in argv order)
  * for cli_read_model.  0, or 2 after a usage message. */
@@ -32,13 +34,25 @@ int cli_output_dir_check(const char *cmd, const char *dir);
  * lines for gallop (version, git commit) and the libraries in use. */
 void cli_versions(FILE *f);
 
+/* Whether this invocation had --set overrides. */
+int cli_has_sets(void);
+
 /* Read a model, with the --set overrides, or print the reader's message and
  * return NULL. */
 gallop_model *cli_read_model(const char *path);
 
-/* Open FILE for CSV output and write FILE.meta recording the command line,
- * the model and the library versions.  NULL (with a message) on failure. */
+/* cli_output.c: checked writes.  cli_csv_open opens FILE for CSV output,
+ * writes the header and, beside a regular file, FILE.meta recording the
+ * command line and the library versions; NULL (with a message) on failure.
+ * cli_flush (after each row) and cli_close (at the end; NULL is fine)
+ * return 0, or -1 after a message naming the file and the system's reason;
+ * cli_stdout_finish the same for the summary on stdout. */
 FILE *cli_csv_open(const char *path, const char *header, int argc, char **argv);
+/* The "overrides = --set ..." line of a FILE.meta (cli_common.c). */
+void cli_write_overrides(FILE *g);
+int cli_flush(FILE *f);
+int cli_close(FILE *f);
+int cli_stdout_finish(void);
 
 /* 0 if value is set, else 2 after "gallop CMD: OPT is required (usage...)". */
 int cli_require(const cli_command *c, const char *opt, const void *value);
@@ -51,9 +65,33 @@ int cli_sweep_range(const cli_command *c, const cli_range *r, double default_ste
 /* Append `key = value` to path's .meta file (e.g. the units of the columns). */
 void cli_meta_add(const char *path, const char *key, const char *value);
 
-/* Parse a double / int option value or exit with a message naming it. */
+/* cli_output.c: SIGINT and SIGTERM set a flag (a second one kills) that the
+ * row-by-row commands poll between rows: cli_interrupted is 0 or the
+ * signal, cli_interrupt_status 0 or 128 + signal (the exit status),
+ * cli_signal_name "SIGINT" or "SIGTERM". */
+void cli_signals_install(void);
+int cli_interrupted(void);
+int cli_interrupt_status(void);
+const char *cli_signal_name(void);
+
+/* Parse a double / int option value or exit (status 2) with a message
+ * naming it.  A double must be finite: "nan" and "inf" are refused. */
 double cli_double(const char *opt, const char *val);
 int cli_int(const char *opt, const char *val);
+/* The same within [lo, hi] (unit: for the message, may be ""). */
+double cli_double_in(const char *opt, const char *val, double lo, double hi, const char *unit);
+int cli_int_in(const char *opt, const char *val, int lo, int hi);
+/* A finite value > 0. */
+double cli_positive(const char *opt, const char *val);
+/* A wind speed: within [0, GALLOP_WIND_MAX] m/s, the model file's bounds. */
+double cli_wind(const char *opt, const char *val);
+
+/* Parse A:B:STEP (with_step) or A:B of opt of command cmd: finite wind
+ * speeds within [0, GALLOP_WIND_MAX], and STEP > 0 giving at most
+ * CONT_MAX_GRID points (S may be NULL without a step).  0, or 2 after a
+ * message.  The order of A and B is the caller's to check. */
+int cli_wind_grid(const char *cmd, const char *opt, const char *val, int with_step, double *A, double *B,
+                  double *S);
 
 /* Parse the value of --eigensolver (auto, dense, arnoldi; modes.h) or exit
  * with status 2 and a message. */
@@ -62,6 +100,24 @@ modes_method cli_eigensolver(const char *val);
 /* Parse MODE:AMPLITUDE (e.g. out-of-plane-1:0.01) into name (len bytes)
  * and amp; 0, or 2 after a usage message naming cmd. */
 int cli_mode_amplitude(const char *cmd, const char *arg, char *name, size_t len, double *amp);
+
+/* The start shared by `run` and `compare`: the still-air equilibrium and
+ * Rayleigh fit (stability_create), the branch moved to W
+ * (stability_move_to), and with amp != 0 the motion of the mode MODE_NAME
+ * (or the least stable one; mode_name, len, receives the name used) from
+ * modes_start_motion, into dq, qd (nq each, zero when amp = 0).  0, or the
+ * exit status (2 for a missing mode name, 1 otherwise) after a message
+ * "gallop CMD: ..." on stderr; cli_start_free releases what was made either
+ * way. */
+typedef struct {
+  stability_ctx *c;
+  double *dq, *qd;
+  gallop_mode md;           /* the mode started on, when amp != 0 */
+} cli_start;
+
+int cli_start_run(const char *cmd, gallop_model *m, double W, char *mode_name, size_t len, double amp,
+                  cli_start *st);
+void cli_start_free(cli_start *st);
 
 /* Whether progress lines should be drawn (stderr is a terminal); progress.h
  * draws them. */

@@ -14,5 +14,6 @@ const cli_command *const cli_commands[] = {
   &cli_cmd_run,
   &cli_cmd_compare,
   &cli_cmd_sweep,
+  &cli_cmd_study,
   NULL
 };

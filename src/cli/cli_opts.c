@@ -11,15 +11,19 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "analysis/continuation.h"
 #include "cli.h"
 
 /* offsets into the common "struct" are unused: CLI_SETKEY options are
- * handled here; the offset says which (0: --set, 1: --ice-angle). */
+ * handled here; the offset says which (0: --set, 1: --ice-angle; 2:
+ * --max-memory, listed here for the help, taken out of argv by main.c). */
 const cli_option cli_common_opts[] = {
   { "--set", "KEY=VALUE", CLI_SETKEY, 0, 0,
     "override one model-file key, validated as if written in the file\n"
     "(repeatable, the last wins): --set ice.angle=30 --set cable.elements=64" },
   { "--ice-angle", "DEG", CLI_SETKEY, 1, 0, "the ice angle, deg: the same as --set ice.angle=DEG" },
+  { "--max-memory", "SIZE", CLI_SETKEY, 2, 0,
+    "the largest memory estimate of a model that is read (default 4G;\nK, M, G, T suffixes; docs/reliability.md)" },
   { "--help", NULL, CLI_FLAG, 0, 0, "print this command's options and exit" },
   CLI_END
 };
@@ -118,6 +122,38 @@ static int parse_range(const char *cmd, const char *opt, const char *val, cli_ra
   return 0;
 }
 
+/* The CLI_WIND and CLI_POSITIVE bounds of the value just parsed. */
+static int check_bounds(const char *cmd, const cli_option *o, const void *field)
+{
+  double v[2];
+  int n = 0;
+  if (o->kind == CLI_DOUBLE) v[n++] = *(const double *)field;
+  else if (o->kind == CLI_INT) v[n++] = *(const int *)field;
+  else if (o->kind == CLI_RANGE) {
+    const cli_range *r = field;
+    v[n++] = r->a;
+    v[n++] = r->b;
+    if ((o->flags & CLI_WIND) && r->has_step &&
+        (!(r->s > 0) || cont_grid_points(fmin(r->a, r->b), fmax(r->a, r->b), r->s) < 0)) {
+      fprintf(stderr, "gallop %s: option %s: the step must be > 0 and give at most %d points\n", cmd, o->name,
+              CONT_MAX_GRID);
+      return 2;
+    }
+  } else return 0;
+  for (int k = 0; k < n; k++) {
+    if ((o->flags & CLI_WIND) && !(v[k] >= 0.0 && v[k] <= GALLOP_WIND_MAX)) {
+      fprintf(stderr, "gallop %s: option %s: %g m/s is not a wind speed within [0, %g] m/s\n", cmd, o->name, v[k],
+              GALLOP_WIND_MAX);
+      return 2;
+    }
+    if ((o->flags & CLI_POSITIVE) && !(v[k] > 0.0)) {
+      fprintf(stderr, "gallop %s: option %s must be > 0 (got %g)\n", cmd, o->name, v[k]);
+      return 2;
+    }
+  }
+  return 0;
+}
+
 int cli_parse(const cli_command *c, int argc, char **argv, void *args, const char **model)
 {
   const char *cmd = c->name;
@@ -186,9 +222,12 @@ int cli_parse(const cli_command *c, int argc, char **argv, void *args, const cha
         char kv[160];
         snprintf(kv, sizeof kv, "ice.angle=%s", val);
         if (cli_add_set(kv)) return 2;
+      } else if (o->offset == 2) {
+        /* --max-memory is taken out of argv by main.c before any command */
       } else if (cli_add_set(val)) return 2;
       break;
     }
+    if (check_bounds(cmd, o, field)) return 2;
   }
   if (model && !*model) {
     fprintf(stderr, "gallop %s: missing MODEL (usage: gallop %s %s)\n", cmd, cmd, c->synopsis);

@@ -59,7 +59,10 @@ typedef struct {
 enum {
   CLI_OUTPUT = 1,      /* a file the command writes: checked before computing */
   CLI_DEPRECATED = 2,  /* accepted, listed as deprecated */
-  CLI_OUTDIR = 4       /* a directory the command writes into: created and checked */
+  CLI_OUTDIR = 4,      /* a directory the command writes into: created and checked */
+  CLI_WIND = 8,        /* wind speeds: within [0, GALLOP_WIND_MAX] m/s (a range: both
+                          ends, and at most CONT_MAX_GRID points with its step) */
+  CLI_POSITIVE = 16    /* a number > 0 */
 };
 
 typedef struct {

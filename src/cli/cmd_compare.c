@@ -33,8 +33,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../analysis/dynamics.h"
-#include "../analysis/stability.h"
+#include "analysis/dynamics.h"
+#include "analysis/stability.h"
 #include "cli.h"
 
 #define MAX_TOLS 16
@@ -46,8 +46,8 @@ typedef struct {
 } compare_args;
 
 static const cli_option compare_opts[] = {
-  { "--wind", "W", CLI_DOUBLE, offsetof(compare_args, W), 0, "wind speed, m/s (default: the model's wind.speed)" },
-  { "--duration", "T", CLI_DOUBLE, offsetof(compare_args, duration), 0, "simulated time, s (required)" },
+  { "--wind", "W", CLI_DOUBLE, offsetof(compare_args, W), CLI_WIND, "wind speed, m/s (default: the model's wind.speed)" },
+  { "--duration", "T", CLI_DOUBLE, offsetof(compare_args, duration), CLI_POSITIVE, "simulated time, s (required)" },
   { "--tolerances", "LIST", CLI_STRING, offsetof(compare_args, tolerances), 0, "rtol values (default 1e-3,1e-4,1e-5,1e-6)" },
   { "--integrators", "LIST", CLI_STRING, offsetof(compare_args, integrators), 0, "default ida,cvode,arkode" },
   { "--atol-scale", "S", CLI_DOUBLE, offsetof(compare_args, atol_scale), 0, "atol = rtol * S (default 1e-2)" },
@@ -55,7 +55,7 @@ static const cli_option compare_opts[] = {
   { "--rotary-inertia", "J", CLI_DOUBLE, offsetof(compare_args, J), 0,
     "kg m^2/m, as for run (J = 0: the DAE, which only IDA integrates)" },
   { "--perturb", "MODE:AMP", CLI_STRING, offsetof(compare_args, perturb), 0, "as for run" },
-  { "--output-step", "DT", CLI_DOUBLE, offsetof(compare_args, output_step), 0, "as for run (default 0.05)" },
+  { "--output-step", "DT", CLI_DOUBLE, offsetof(compare_args, output_step), CLI_POSITIVE, "as for run (default 0.05)" },
   { "--max-order", "K", CLI_INT, offsetof(compare_args, max_order), 0, "as for run" },
   { "--out", "FILE", CLI_STRING, offsetof(compare_args, out), CLI_OUTPUT,
     "the CSV (default compare.csv in the current directory); the figure is\n"
@@ -142,7 +142,10 @@ static int write_figure(const char *csv, const char *model, double W, double J, 
           J > 0 ? "only IDA integrates the paper's DAE (J = 0); here all integrate the rotary-inertia ODE"
                 : "only IDA integrates the paper's DAE of massless rotations; cvode and arkode need J > 0",
           csv, csv);
-  fclose(g);
+  if (ferror(g) | fclose(g)) {
+    fprintf(stderr, "gallop compare: writing %s failed\n", gp);
+    return 1;
+  }
   char cmd[2200];
   snprintf(cmd, sizeof cmd, "gnuplot '%s' 2>/dev/null", gp);
   const int rc = system(cmd);
@@ -167,6 +170,11 @@ static int cmd_compare(int argc, char **argv)
     return 2;
   }
   if (!args.out && cli_output_check("compare", out)) return 1;
+  if (duration / output_step > DYN_MAX_ROWS) {
+    fprintf(stderr, "gallop compare: --duration / --output-step = %g rows, more than the %g allowed\n",
+            duration / output_step, (double)DYN_MAX_ROWS);
+    return 2;
+  }
   double tols[MAX_TOLS];
   int ntol = 0;
   {
@@ -199,41 +207,14 @@ static int cmd_compare(int argc, char **argv)
   if (!m) return 1;
   if (isnan(W)) W = m->wind_speed;
   if (isnan(J)) J = m->rotary_inertia;
-  char err[1024];
-  stability_ctx *c = stability_create(m, err, sizeof err);
-  if (!c) { fprintf(stderr, "gallop compare: %s\n", err); model_free(m); return 1; }
   int status = 0;
-  double *dq = NULL, *qd = NULL;
   qhist ref = { 0 }, h = { 0 };
   FILE *f = NULL;
-  if (stability_move_to(c, W)) {
-    fprintf(stderr, "gallop compare: static equilibrium at W = %g m/s: %s\n", W, c->err);
-    status = 1;
-    goto done;
-  }
+  cli_start start;
+  if ((status = cli_start_run("compare", m, W, mode_name, sizeof mode_name, amp, &start))) goto done;
+  stability_ctx *c = start.c;
   gallop_system *s = c->s;
-  dq = calloc((size_t)s->nq, sizeof *dq);
-  qd = calloc((size_t)s->nq, sizeof *qd);
-  if (!dq || !qd) { status = 1; goto done; }
-  if (amp != 0.0) {
-    modes_result mr;
-    if (modes_compute(c->d, c->q, W, 0, &mr, err, sizeof err)) {
-      fprintf(stderr, "gallop compare: modes at W = %g m/s: %s\n", W, err);
-      status = 1;
-      goto done;
-    }
-    char why[512];
-    const int k = modes_start_mode(&mr, mode_name, why, sizeof why);
-    if (k < 0) {
-      fprintf(stderr, "gallop compare: at W = %g m/s: %s\n", W, why);
-      modes_result_free(&mr);
-      status = 2;
-      goto done;
-    }
-    snprintf(mode_name, sizeof mode_name, "%s", mr.modes[k].name);
-    modes_initial_motion(&mr, k, amp, dq, qd);
-    modes_result_free(&mr);
-  }
+  const double *dq = start.dq, *qd = start.qd;
   dyn_stations_init(&ref.st, s, c->q);
   h.st = ref.st;
 
@@ -318,7 +299,7 @@ static int cmd_compare(int argc, char **argv)
               rc ? "no" : "yes", eend, emax, res.stats.steps, res.stats.rhs_evals, res.stats.jac_evals,
               res.stats.newton_iters, res.stats.nonlin_conv_fails, res.stats.err_test_fails, res.stats.wall_time,
               rc ? "failed" : "", casecols);
-      fflush(f);
+      if (cli_flush(f)) { status = 1; goto done; }
       printf("%s_rtol_%.0e = err_end %.3e m, err_max %.3e m, steps %ld, evaluations %ld, jacobians %ld, "
              "newton %ld, nonlinear_fails %ld, error_test_fails %ld, wall %.3f s%s\n",
              Ts[a]->name, o.rtol, eend, emax, res.stats.steps, res.stats.rhs_evals, res.stats.jac_evals,
@@ -327,17 +308,15 @@ static int cmd_compare(int argc, char **argv)
       fflush(stdout);
     }
   }
-  if (fclose(f)) status = 1;
+  if (cli_close(f)) status = 1;
   f = NULL;
   if (!status) write_figure(out, m->path, W, J > 0.0 ? J : 0.0, duration);
 
 done:
-  if (f) fclose(f);
+  cli_close(f);
   free(ref.h);
   free(h.h);
-  free(dq);
-  free(qd);
-  stability_free(c);
+  cli_start_free(&start);
   model_free(m);
   return status;
 }

@@ -16,8 +16,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../analysis/stability.h"
-#include "../model/irvine.h"
+#include "analysis/stability.h"
+#include "model/cable_theory.h"
 #include "cli.h"
 #include "out_modes.h"
 
@@ -52,8 +52,8 @@ typedef struct {
   "unknowns; ARPACK shift-invert Arnoldi, the ~15 lowest modes, above), dense, arnoldi"
 
 static const cli_option modes_opts[] = {
-  { "--wind", "W", CLI_DOUBLE, offsetof(modes_args, W), 0, "wind speed, m/s (default: the model's wind.speed)" },
-  { "--count", "N", CLI_INT, offsetof(modes_args, count), 0, "modes reported (default 12)" },
+  { "--wind", "W", CLI_DOUBLE, offsetof(modes_args, W), CLI_WIND, "wind speed, m/s (default: the model's wind.speed)" },
+  { "--count", "N", CLI_INT, offsetof(modes_args, count), CLI_POSITIVE, "modes reported (default 12)" },
   { "--undamped", NULL, CLI_FLAG, offsetof(modes_args, undamped), 0, "the undamped pencil (K, M) only" },
   { "--eigensolver", "auto|dense|arnoldi", CLI_STRING, offsetof(modes_args, eigensolver), 0, EIGENSOLVER_HELP },
   { "--out", "FILE", CLI_STRING, offsetof(modes_args, out), CLI_OUTPUT,
@@ -129,7 +129,7 @@ static int cmd_modes(int argc, char **argv)
       if (!isnan(ir)) printf(", Irvine %.6f Hz, %+.3f %%", ir, 100.0 * (md->freq_hz / ir - 1.0));
       printf(")\n");
     }
-    if (f && fclose(f)) status = 1;
+    if (cli_close(f)) status = 1;
     if (shapes || vtk) {
       int *which = malloc((size_t)(mr.nmodes > 0 ? mr.nmodes : 1) * sizeof *which);
       const int nw = which ? out_modes_select(&mr, names, count, which) : -1;

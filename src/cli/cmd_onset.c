@@ -18,7 +18,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../analysis/onset.h"
+#include "analysis/continuation.h"
+#include "analysis/onset.h"
 #include "cli.h"
 
 #define ONSET_HEADER "kind,wind_speed,mode,frequency_hz,growth_rate,bracket_lo,bracket_hi,nlopt_rc,evaluations"
@@ -31,7 +32,7 @@ typedef struct {
 } onset_args;
 
 static const cli_option onset_opts[] = {
-  { "--wind-range", "A:B[:S]", CLI_RANGE, offsetof(onset_args, range), 0,
+  { "--wind-range", "A:B[:S]", CLI_RANGE, offsetof(onset_args, range), CLI_WIND,
     "the sweep that brackets the crossings, m/s (default 0:30:0.25)" },
   { "--tol", "T", CLI_DOUBLE, offsetof(onset_args, tol), 0, "width of the final bracket, m/s (default 1e-3)" },
   { "--out", "FILE", CLI_STRING, offsetof(onset_args, out), CLI_OUTPUT,
@@ -51,7 +52,7 @@ static const cli_option onset_opts[] = {
   { "--angles-out", "FILE", CLI_STRING, offsetof(onset_args, angles_out), CLI_OUTPUT,
     "with --worst-ice-angle: CSV evaluation,ice_angle_deg,onset_wind_speed (\"none\":\n"
     "no onset in the range), always written (default worst_ice_angle_MODEL.csv)" },
-  { "--step", "S", CLI_DOUBLE, offsetof(onset_args, step), CLI_DEPRECATED, "the sweep step: use --wind-range A:B:S" },
+  { "--step", "S", CLI_DOUBLE, offsetof(onset_args, step), CLI_DEPRECATED | CLI_POSITIVE, "the sweep step: use --wind-range A:B:S" },
   CLI_END
 };
 
@@ -131,6 +132,11 @@ static int cmd_onset(int argc, char **argv)
   }
   if (gevals < 1 || levals < 0) {
     fprintf(stderr, "gallop onset: --global-evals must be >= 1 and --local-evals >= 0\n");
+    return 2;
+  }
+  if (cont_grid_points(o.A, o.B, o.step) < 0) {
+    fprintf(stderr, "gallop onset: step %g gives more than %d points in %g:%g m/s\n", o.step, CONT_MAX_GRID, o.A,
+            o.B);
     return 2;
   }
   char outbuf[1024], anglebuf[1024];
@@ -218,13 +224,13 @@ static int cmd_onset(int argc, char **argv)
               cr->lo, cr->hi, cr->nlopt_rc, cr->evals);
   }
   if (res.ncross == 0) printf("onset = none in %g:%g m/s\n", o.A, o.B);
-  if (f && fclose(f)) status = 1;
+  if (cli_close(f)) status = 1;
   if (sweep_out) {
     FILE *g = cli_csv_open(sweep_out, "wind_speed,max_growth_rate,frequency_hz,type", argc, argv);
     if (!g) status = 1;
     for (int k = 0; g && k < res.nsweep; k++)
       fprintf(g, "%.17g,%.17g,%.17g,%s\n", res.sweep[k].W, res.sweep[k].sigma, res.sweep[k].freq_hz, res.sweep[k].type);
-    if (g && fclose(g)) status = 1;
+    if (cli_close(g)) status = 1;
   }
   printf("crossings = %d\n", res.ncross);
   printf("static_solves = %ld\n", c->static_solves);

@@ -17,9 +17,11 @@
  * fitted), continued to W (stability.h), plus the real motion at t = 0 of
  * the named mode phi e^{st} of the linearization at W (modes.h; largest
  * translation scaled to AMP): displacement AMP Re(phi), velocity
- * AMP Re(s phi), so that the linear response is that mode alone.  Default: the least stable mode, 0.01 m.  Should the eigenproblem
- * fail, the geometric shapes of dyn_mode_shape are used and the summary says
- * so.  The rotational part of the start is then made consistent (IDACalcIC
+ * AMP Re(s phi), so that the linear response is that mode alone
+ * (modes_start_motion, shared with compare).  Default: the least stable
+ * mode, 0.01 m.  Should the eigenproblem fail, or the named mode be
+ * missing, the run does not start (exit 1, or 2 for a missing name).  The
+ * rotational part of the start is then made consistent (IDACalcIC
  * for the DAE, a Newton solve of the rotational rows for the ODE).
  */
 #include <math.h>
@@ -28,8 +30,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../analysis/dynamics.h"
-#include "../analysis/stability.h"
+#include "analysis/dynamics.h"
+#include "analysis/stability.h"
 #include "cli.h"
 #include "out_run.h"
 #include "out_stations.h"
@@ -42,15 +44,15 @@ typedef struct {
 } run_args;
 
 static const cli_option run_opts[] = {
-  { "--wind", "W", CLI_DOUBLE, offsetof(run_args, W), 0, "wind speed, m/s (default: the model's wind.speed)" },
-  { "--duration", "T", CLI_DOUBLE, offsetof(run_args, duration), 0, "simulated time, s (required)" },
+  { "--wind", "W", CLI_DOUBLE, offsetof(run_args, W), CLI_WIND, "wind speed, m/s (default: the model's wind.speed)" },
+  { "--duration", "T", CLI_DOUBLE, offsetof(run_args, duration), CLI_POSITIVE, "simulated time, s (required)" },
   { "--out", "FILE", CLI_STRING, offsetof(run_args, out), CLI_OUTPUT,
     "CSV t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg (required)" },
   { "--integrator", "NAME", CLI_STRING, offsetof(run_args, integrator), 0,
     "ida (default; DAE or ODE), cvode, arkode (ODE only: need rotary inertia)" },
   { "--rtol", "R", CLI_DOUBLE, offsetof(run_args, rtol), 0, "relative tolerance (default 1e-6)" },
   { "--atol", "A", CLI_DOUBLE, offsetof(run_args, atol), 0, "absolute tolerance, every component (default 1e-8)" },
-  { "--output-step", "DT", CLI_DOUBLE, offsetof(run_args, output_step), 0, "s between rows (default 0.05)" },
+  { "--output-step", "DT", CLI_DOUBLE, offsetof(run_args, output_step), CLI_POSITIVE, "s between rows (default 0.05)" },
   { "--perturb", "MODE:AMP", CLI_STRING, offsetof(run_args, perturb), 0,
     "start displaced along a mode, AMP m at its largest translation\n(default: the least stable mode, 0.01)" },
   { "--rotary-inertia", "J", CLI_DOUBLE, offsetof(run_args, J), 0,
@@ -80,6 +82,8 @@ typedef struct {
   double maxabs[5];
   double duration;
   progress pr;
+  int write_failed;     /* the CSV could not be written: the run stops */
+  double t_last;        /* time of the last row written                */
 } run_output;
 
 static int run_row(void *ctx, double t, const double *y)
@@ -89,11 +93,16 @@ static int run_row(void *ctx, double t, const double *y)
   dyn_stations_eval(&ro->st, y, h);
   if (ro->chosen) station_set_row(ro->chosen, ro->f, t, y);
   else fprintf(ro->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t, h[0], h[1], h[2], h[3], h[4]);
-  fflush(ro->f);
+  if (cli_flush(ro->f)) {
+    ro->write_failed = 1;
+    return 1;
+  }
+  ro->t_last = t;
   out_run_row(ro->extra, t, y);
   for (int k = 0; k < 5; k++) ro->maxabs[k] = fmax(ro->maxabs[k], fabs(h[k]));
   progress_update(&ro->pr, t, "t = %.2f of %.2f s", t, ro->duration);
-  return 0;
+  /* a signal: this row is written and flushed, the run stops here */
+  return cli_interrupted() ? 1 : 0;
 }
 
 static int cmd_run(int argc, char **argv)
@@ -121,6 +130,11 @@ static int cmd_run(int argc, char **argv)
     fprintf(stderr, "gallop run: --duration, --output-step, --rtol and --atol must be > 0\n");
     return 2;
   }
+  if (o.duration / o.output_step > DYN_MAX_ROWS) {
+    fprintf(stderr, "gallop run: --duration / --output-step = %g rows, more than the %g allowed\n",
+            o.duration / o.output_step, (double)DYN_MAX_ROWS);
+    return 2;
+  }
   const dyn_integrator_type *T = dyn_integrator_find(integrator);
   if (!T) { fprintf(stderr, "gallop run: unknown integrator '%s' (ida, cvode, arkode)\n", integrator); return 2; }
   char mode_name[64] = "";
@@ -133,10 +147,7 @@ static int cmd_run(int argc, char **argv)
   if (isnan(J)) J = m->rotary_inertia;
   if (J < 0.0) { fprintf(stderr, "gallop run: --rotary-inertia must be >= 0\n"); model_free(m); return 2; }
   char err[1024];
-  stability_ctx *c = stability_create(m, err, sizeof err);
-  if (!c) { fprintf(stderr, "gallop run: %s\n", err); model_free(m); return 1; }
   int status = 0;
-  double *dq = NULL, *qd = NULL;
   dyn_problem p;
   memset(&p, 0, sizeof p);
   FILE *f = NULL;
@@ -145,56 +156,22 @@ static int cmd_run(int argc, char **argv)
   out_run extra;
   memset(&extra, 0, sizeof extra);
   int extra_open = 0;
-  if (stability_move_to(c, W)) {
-    fprintf(stderr, "gallop run: static equilibrium at W = %g m/s: %s\n", W, c->err);
-    status = 1;
-    goto done;
-  }
+  /* the start: equilibrium at W, the mode's motion */
+  cli_start start;
+  if ((status = cli_start_run("run", m, W, mode_name, sizeof mode_name, amp, &start))) goto done;
+  stability_ctx *c = start.c;
   gallop_system *s = c->s;
-  dq = calloc((size_t)s->nq, sizeof *dq);
-  qd = calloc((size_t)s->nq, sizeof *qd);
-  if (!dq || !qd) { status = 1; goto done; }
-
-  /* the perturbation */
+  double *dq = start.dq, *qd = start.qd;
   const char *source = "eigenmode of the linearization at W (modes.h): x = AMP Re(phi), x' = AMP Re(s phi)";
-  int from_modes = 1;
-  double pert_freq = NAN, pert_sigma = NAN;
-  if (amp != 0.0) {
-    modes_result mr;
-    if (modes_compute(c->d, c->q, W, 0, &mr, err, sizeof err) == 0) {
-      char why[512];
-      const int k = modes_start_mode(&mr, mode_name, why, sizeof why);
-      if (k < 0) {
-        fprintf(stderr, "gallop run: at W = %g m/s: %s (gallop modes lists the modes)\n", W, why);
-        modes_result_free(&mr);
-        status = mode_name[0] ? 2 : 1;
-        goto done;
-      }
-      const gallop_mode *md = &mr.modes[k];
-      snprintf(mode_name, sizeof mode_name, "%s", md->name);
-      pert_freq = md->freq_hz;
-      pert_sigma = md->sigma;
-      modes_initial_motion(&mr, k, amp, dq, qd);
-      modes_result_free(&mr);
-    } else {
-      fprintf(stderr, "gallop run: modes at W = %g m/s failed (%s); using the geometric shape\n", W, err);
-      if (!mode_name[0]) snprintf(mode_name, sizeof mode_name, "in-plane-antisymmetric-1");
-      if (dyn_mode_shape(s, c->q, mode_name, amp, dq, err, sizeof err)) {
-        fprintf(stderr, "gallop run: %s\n", err);
-        status = 2;
-        goto done;
-      }
-      source = "geometric shape (dyn_mode_shape fallback), at rest";
-      from_modes = 0;
-    }
-  }
+  const double pert_freq = amp != 0.0 ? start.md.freq_hz : NAN, pert_sigma = amp != 0.0 ? start.md.sigma : NAN;
 
-  if (dyn_problem_init(&p, s, W, J, c->q, dq, from_modes ? qd : NULL, err, sizeof err)) {
+  if (dyn_problem_init(&p, s, W, J, c->q, dq, qd, err, sizeof err)) {
     fprintf(stderr, "gallop run: %s\n", err);
     status = 1;
     goto done;
   }
   if (stations && (status = station_set_init(&chosen, s, c->q, stations))) goto done;
+  cli_signals_install();
   f = cli_csv_open(out, stations ? chosen.header : "t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg", argc, argv);
   if (!f) { status = 1; goto done; }
   extra_open = 1;
@@ -245,7 +222,14 @@ static int cmd_run(int argc, char **argv)
     fprintf(stderr, "gallop run: %s\n", res.message);
     status = 1;
   }
-  printf("completed = %s\n", rc ? "no" : "yes");
+  if (!rc && ro.write_failed) {
+    printf("completed = no (writing %s failed at t = %.9g s)\n", out, res.t);
+    status = 1;
+  } else if (!rc && cli_interrupted()) {
+    printf("completed = no (interrupted at t = %.9g s by %s)\n", ro.t_last, cli_signal_name());
+    status = cli_interrupt_status();
+  } else
+    printf("completed = %s\n", rc ? "no" : "yes");
   if (rc) {
     printf("failed_at = %.9g s\n", res.t);
     printf("return_code = %d\n", res.rc);
@@ -269,11 +253,9 @@ static int cmd_run(int argc, char **argv)
 done:
   if (extra_open && out_run_close(&extra, stdout)) status = status ? status : 1;
   station_set_free(&chosen);
-  if (f && fclose(f)) status = status ? status : 1;
+  if (cli_close(f)) status = status ? status : 1;
   dyn_problem_free(&p);
-  free(dq);
-  free(qd);
-  stability_free(c);
+  cli_start_free(&start);
   model_free(m);
   return status;
 }

@@ -9,7 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../analysis/stability.h"
+#include "analysis/continuation.h"
+#include "analysis/stability.h"
 #include "cli.h"
 
 typedef struct {
@@ -18,7 +19,7 @@ typedef struct {
 } stability_args;
 
 static const cli_option stability_opts[] = {
-  { "--wind-range", "A:B[:S]", CLI_RANGE, offsetof(stability_args, range), 0,
+  { "--wind-range", "A:B[:S]", CLI_RANGE, offsetof(stability_args, range), CLI_WIND,
     "the sweep, m/s (required; default step 0.25)" },
   { "--eigensolver", "auto|dense|arnoldi", CLI_STRING, offsetof(stability_args, eigensolver), 0,
     "as for modes (default auto)" },
@@ -47,12 +48,13 @@ static int cmd_stability(int argc, char **argv)
   FILE *f = cli_csv_open(out, "wind_speed,max_growth_rate,frequency_hz,type", argc, argv);
   if (!f) { stability_free(c); model_free(m); return 1; }
   int status = 0;
-  const int n = (int)floor((B - A) / S + 1e-9) + 1;
+  const int n = cont_grid_points(A, B, S);
   double smax = -INFINITY, Wmax = A;
-  int unstable = 0, warned = 0;
+  int unstable = 0, warned = 0, done = 0;
   progress pr;
   progress_start(&pr, "gallop stability", n);
-  for (int k = 0; k < n; k++) {
+  cli_signals_install();
+  for (int k = 0; k < n && !cli_interrupted(); k++) {
     stability_point pt;
     const double W = A + k * S;
     progress_update(&pr, k, "W = %.3f m/s (%d of %d)", W, k + 1, n);
@@ -63,7 +65,8 @@ static int cmd_stability(int argc, char **argv)
       break;
     }
     fprintf(f, "%.17g,%.17g,%.17g,%s\n", pt.W, pt.sigma, pt.freq_hz, pt.type);
-    fflush(f);
+    if (cli_flush(f)) { status = 1; break; }
+    done = k + 1;
     if (pt.sigma > smax) { smax = pt.sigma; Wmax = W; }
     unstable += pt.sigma > 0;
     if (pt.sigma_real > 0 && !warned++)
@@ -72,7 +75,12 @@ static int cmd_stability(int argc, char **argv)
               "away from the still-air state); it is not in max_growth_rate\n", pt.sigma_real, W);
   }
   progress_end(&pr);
-  if (fclose(f)) status = 1;
+  if (cli_close(f)) status = 1;
+  if (status) printf("completed = no (%d of %d wind speeds written)\n", done, n);
+  else if (done < n) {
+    printf("completed = no (interrupted at W = %.6g m/s by %s)\n", A + (done - 1) * S, cli_signal_name());
+    status = cli_interrupt_status();
+  } else printf("completed = yes\n");
   printf("wind_points = %d\n", n);
   printf("unstable_points = %d\n", unstable);
   printf("max_growth_rate = %.9g 1/s\n", smax);

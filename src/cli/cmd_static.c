@@ -8,13 +8,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../analysis/cable_measures.h"
-#include "../analysis/static_solve.h"
-#include "../io/vtk_write.h"
-#include "../system/jacobian_check.h"
+#include "analysis/cable_measures.h"
+#include "analysis/static_solve.h"
+#include "io/vtk_write.h"
+#include "system/jacobian_check.h"
 #include "cli.h"
+#include "cmd_static_paths.h"
 #include "out_forces.h"
-#include "static_paths.h"
 
 /* Tolerance on the relative FD error that --check-jacobian calls a pass. */
 #define JACOBIAN_TOL 1e-6
@@ -30,7 +30,7 @@ static int write_nodes(const char *path, const gallop_system *s, const double *q
     fprintf(f, "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", i, X[0], X[1], X[2],
             u[0], u[1], u[2], rv[0], rv[1], rv[2]);
   }
-  return fclose(f) != 0;
+  return cli_close(f) != 0;
 }
 
 /* A reproducible state near q: random translations (up to 0.1 % of the
@@ -89,18 +89,18 @@ typedef struct {
 } static_args;
 
 static const cli_option static_opts[] = {
-  { "--wind", "W", CLI_DOUBLE, offsetof(static_args, W), 0, "wind speed, m/s (default: the model's wind.speed)" },
+  { "--wind", "W", CLI_DOUBLE, offsetof(static_args, W), CLI_WIND, "wind speed, m/s (default: the model's wind.speed)" },
   { "--steps", "N", CLI_INT, offsetof(static_args, steps), 0, "load steps (default: the model's static.steps)" },
   { "--nodes", "FILE", CLI_STRING, offsetof(static_args, nodes), CLI_OUTPUT,
     "write node,x0,y0,z0,ux,uy,uz,rx,ry,rz" },
   { "--check-jacobian", NULL, CLI_FLAG, offsetof(static_args, check), 0,
     "compare the analytic Jacobians with central finite differences\n(exit 1 above 1e-6)" },
-  { "--wind-range", "A:B[:S]", CLI_RANGE, offsetof(static_args, range), 0,
+  { "--wind-range", "A:B[:S]", CLI_RANGE, offsetof(static_args, range), CLI_WIND,
     "continuation in wind speed from A to B, step S (default 0.5 m/s), with --out:\n"
     "wind_speed,swing_deg,twist_deg,midspan_y,midspan_z,max_tension,newton_iterations" },
   { "--method", "natural|arclength", CLI_STRING, offsetof(static_args, method), 0,
     "continuation method (default natural; arclength passes folds)" },
-  { "--profile", "W", CLI_DOUBLE, offsetof(static_args, profile), 0,
+  { "--profile", "W", CLI_DOUBLE, offsetof(static_args, profile), CLI_WIND,
     "with --out: x,swing_deg,twist_deg,y,z along the span at wind speed W" },
   { "--out", "FILE", CLI_STRING, offsetof(static_args, out), CLI_OUTPUT, "the CSV of --wind-range or --profile" },
   { "--vtk", "DIR", CLI_STRING, offsetof(static_args, vtk), CLI_OUTDIR,

@@ -20,8 +20,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../analysis/onset.h"
-#include "../analysis/sweep.h"
+#include "analysis/continuation.h"
+#include "analysis/onset.h"
+#include "analysis/sweep.h"
 #include "cli.h"
 
 typedef struct {
@@ -32,7 +33,7 @@ typedef struct {
 } sweep_args;
 
 static const cli_option sweep_opts[] = {
-  { "--wind-range", "A:B[:S]", CLI_RANGE, offsetof(sweep_args, range), 0, "the speeds, m/s (required; default step 1)" },
+  { "--wind-range", "A:B[:S]", CLI_RANGE, offsetof(sweep_args, range), CLI_WIND, "the speeds, m/s (required; default step 1)" },
   { "--direction", "up|down|both", CLI_STRING, offsetof(sweep_args, direction), 0,
     "default up; both: up, then back down" },
   { "--out", "FILE", CLI_STRING, offsetof(sweep_args, out), CLI_OUTPUT,
@@ -41,12 +42,12 @@ static const cli_option sweep_opts[] = {
   { "--trajectory", "FILE", CLI_STRING, offsetof(sweep_args, traj), CLI_OUTPUT,
     "the last cycles of the l/4 orbit at each speed" },
   { "--t-max", "T", CLI_DOUBLE, offsetof(sweep_args, t_max), 0, "time limit per speed, s (default 3000)" },
-  { "--cycles", "N", CLI_INT, offsetof(sweep_args, cycles), 0, "settled: amplitude change <= --tol over N cycles (5)" },
+  { "--cycles", "N", CLI_INT, offsetof(sweep_args, cycles), CLI_POSITIVE, "settled: amplitude change <= --tol over N cycles (5)" },
   { "--tol", "R", CLI_DOUBLE, offsetof(sweep_args, tol), 0, "relative amplitude change called settled (2e-3)" },
   { "--rest-amplitude", "A", CLI_DOUBLE, offsetof(sweep_args, rest_amplitude), 0, "rest below A, m (1e-4)" },
   { "--seed-amplitude", "A", CLI_DOUBLE, offsetof(sweep_args, seed_amplitude), 0,
     "the seed along the least stable mode, m (0.01)" },
-  { "--output-step", "DT", CLI_DOUBLE, offsetof(sweep_args, output_step), 0, "s between samples" },
+  { "--output-step", "DT", CLI_DOUBLE, offsetof(sweep_args, output_step), CLI_POSITIVE, "s between samples" },
   { "--rtol", "R", CLI_DOUBLE, offsetof(sweep_args, rtol), 0, "IDA relative tolerance" },
   { "--atol", "A", CLI_DOUBLE, offsetof(sweep_args, atol), 0, "IDA absolute tolerance" },
   CLI_END
@@ -60,24 +61,26 @@ typedef struct {
 static int run_dir(sweep_ctx *c, double A, double B, double S, int dir, FILE *f, FILE *ft,
                    dir_summary *ds, progress *pr, int *done, char *err, size_t errlen)
 {
-  const int n = (int)floor((B - A) / S + 1e-9) + 1;
+  const int n = cont_grid_points(A, B, S);
   ds->first = ds->last = NAN;
   ds->amax = 0.0;
   ds->amax_W = NAN;
   for (int k = 0; k < n; k++) {
     const double W = dir > 0 ? A + k * S : A + (n - 1 - k) * S;
     sweep_point pt;
+    const int rc = sweep_speed(c, W, dir, &pt, err, errlen);
+    if (rc) return rc;
     const char *dn = dir > 0 ? "up" : "down";
     progress_update(pr, *done, "%s W = %.3f m/s", dn, W);
     if (sweep_speed(c, W, dir, &pt, err, errlen)) { progress_end(pr); return 1; }
     ++*done;
     fprintf(f, "%.10g,%s,%.10g,%.10g,%.10g,%.10g,%s\n", W, dn, pt.amplitude, pt.amplitude_y,
             pt.amplitude_z, pt.period, sweep_state_name(pt.state));
-    fflush(f);
+    if (cli_flush(f)) return 3;
     if (ft) {
       for (int i = 0; i < pt.ntraj; i++)
         fprintf(ft, "%.10g,%s,%.10g,%.10g,%.10g\n", W, dn, pt.traj_t[i], pt.traj_y[i], pt.traj_z[i]);
-      fflush(ft);
+      if (cli_flush(ft)) return 3;
     }
     ds->n[pt.state]++;
     if (pt.state != SWEEP_REST) {
@@ -125,6 +128,10 @@ static int cmd_sweep(int argc, char **argv)
   o.rtol = a.rtol;
   o.atol = a.atol;
   o.cycles = a.cycles;
+  if (o.cycles > SWEEP_MAX_CYCLES) {
+    fprintf(stderr, "gallop sweep: --cycles must be 1..%d (got %d)\n", SWEEP_MAX_CYCLES, o.cycles);
+    return 2;
+  }
   double A, B, S;
   if (cli_require(&cli_cmd_sweep, "--out", out) || cli_sweep_range(&cli_cmd_sweep, &a.range, 1.0, &A, &B, &S))
     return 2;
@@ -136,13 +143,20 @@ static int cmd_sweep(int argc, char **argv)
     fprintf(stderr, "gallop sweep: --t-max, --cycles, --tol, --seed-amplitude, --output-step, --rtol, --atol must be > 0\n");
     return 2;
   }
+  if (o.t_max / o.output_step > DYN_MAX_ROWS) {
+    fprintf(stderr, "gallop sweep: --t-max / --output-step = %g samples a speed, more than the %g allowed\n",
+            o.t_max / o.output_step, (double)DYN_MAX_ROWS);
+    return 2;
+  }
   gallop_model *m = cli_read_model(model_path);
   if (!m) return 1;
   char err[1024];
+  o.interrupted = cli_interrupted;
   sweep_ctx *c = sweep_create(m, &o, err, sizeof err);
   if (!c) { fprintf(stderr, "gallop sweep: %s\n", err); model_free(m); return 1; }
   int status = 0;
   FILE *ft = NULL;
+  cli_signals_install();
   FILE *f = cli_csv_open(out, "wind_speed,direction,amplitude_quarter,amplitude_quarter_y,amplitude_quarter_z,period,state",
                          argc, argv);
   if (!f) { status = 1; goto done; }
@@ -168,12 +182,11 @@ static int cmd_sweep(int argc, char **argv)
   dir_summary su, sd;
   memset(&su, 0, sizeof su);
   memset(&sd, 0, sizeof sd);
-  if (up && run_dir(c, A, B, S, +1, f, ft, &su, &pr, &done, err, sizeof err)) {
-    fprintf(stderr, "gallop sweep: %s\n", err);
-    status = 1;
-    goto done;
-  }
-  if (down && run_dir(c, A, B, S, -1, f, ft, &sd, &pr, &done, err, sizeof err)) {
+  int rc = up ? run_dir(c, A, B, S, +1, f, ft, &su, &pr, &done, err, sizeof err) : 0;
+  if (!rc && down) rc = run_dir(c, A, B, S, -1, f, ft, &sd, &pr, &done, err, sizeof err);
+  /* 1: a solver failed (message in err); 2: a signal, within a speed that
+   * is not written; 3: a CSV write failed (cli_flush said which) */
+  if (rc == 1) {
     fprintf(stderr, "gallop sweep: %s\n", err);
     status = 1;
     goto done;
@@ -181,11 +194,19 @@ static int cmd_sweep(int argc, char **argv)
   progress_end(&pr);
   if (up) print_summary("up", &su);
   if (down) print_summary("down", &sd);
+  if (rc == 2) {
+    printf("completed = no (interrupted at %s by %s; that speed is not written)\n", err, cli_signal_name());
+    status = cli_interrupt_status();
+  } else if (rc == 3) {
+    printf("completed = no (writing the output failed)\n");
+    status = 1;
+  } else
+    printf("completed = yes\n");
   printf("wall_time = %.2f s\n", dyn_clock() - t0);
 
 done:
-  if (f && fclose(f)) status = status ? status : 1;
-  if (ft && fclose(ft)) status = status ? status : 1;
+  if (cli_close(f)) status = status ? status : 1;
+  if (cli_close(ft)) status = status ? status : 1;
   sweep_free(c);
   model_free(m);
   return status;

@@ -8,8 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../io/mode_shapes.h"
-#include "../io/vtk_write.h"
+#include "io/mode_shapes.h"
+#include "io/vtk_write.h"
 #include "cli.h"
 
 int out_modes_select(const modes_result *r, const char *names, int count, int *which)
@@ -40,7 +40,7 @@ int out_modes_shapes(const char *path, const gallop_system *s, const modes_resul
   FILE *f = cli_csv_open(path, MODE_SHAPES_HEADER, argc, argv);
   if (!f) return 1;
   for (int j = 0; j < n; j++) mode_shapes_write(f, s, r, which[j]);
-  return fclose(f) != 0;
+  return cli_close(f) != 0;
 }
 
 int out_modes_vtk(const char *dir, const gallop_system *s, const double *q0, const modes_result *r,

@@ -17,9 +17,9 @@
 
 #include <stdio.h>
 
-#include "../analysis/envelope.h"
-#include "../analysis/reactions.h"
-#include "../io/vtk_write.h"
+#include "analysis/envelope.h"
+#include "analysis/reactions.h"
+#include "io/vtk_write.h"
 
 typedef struct {
   const char *forces, *fields, *envelope, *vtk;

@@ -9,7 +9,7 @@
 #ifndef GALLOP_OUT_STATIONS_H
 #define GALLOP_OUT_STATIONS_H
 
-#include "../system/system.h"
+#include "system/system.h"
 
 typedef struct {
   gallop_system *s;

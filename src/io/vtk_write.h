@@ -16,7 +16,7 @@
 
 #include <stdio.h>
 
-#include "../system/system.h"
+#include "system/system.h"
 
 typedef struct {
   const gallop_system *s;
