@@ -1,7 +1,7 @@
 # gif_s1.gp -- the frames of results/galloping_S1_W10.gif (scripts/gif_s1.sh
 # prepares dir/side.dat, dir/static.dat, dir/section.dat).
 set terminal gif animate delay 5 loop 0 size 1100,420 font ",10"
-set output "results/galloping_S1_W10.gif"
+set output out."/galloping_S1_W10.gif"   # out: the output directory (gif_s1.sh)
 r = 0.06      # conductor drawn with this radius (m): about 4x the real 0.014 m
 stats dir."/section.dat" u 2:3 nooutput
 ymin = STATS_min_x; ymax = STATS_max_x; zmin = STATS_min_y; zmax = STATS_max_y

@@ -6,8 +6,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 GALLOP=${GALLOP:-build/gallop}
-out=results
-tmp=results/tmp/loads
+out=${1:-${PAPER_OUT:-out/paper}}   # paper.sh passes its output directory
+tmp=$out/tmp/loads
 mkdir -p "$out" "$tmp"
 T=1200 SETTLE=1000 KEEP=20   # s: run, start of the settled window, seconds of forces kept
 
@@ -22,7 +22,7 @@ awk -F, -v t0=$((T - KEEP)) 'NR == 1 || $1 + 0 >= t0' "$tmp/forces.csv" > "$out/
 { cat "$tmp/forces.csv.meta"; echo "kept = rows with t >= $((T - KEEP)) s (scripts/loads_s1.sh)"; } > "$out/forces_S1_W10.csv.meta"
 "$GALLOP" modes models/benchmark/S1.cfg --wind 0 --undamped --count 12 \
   --out "$tmp/modes.csv" --shapes "$out/modes_S1_shapes.csv" > /dev/null
-gnuplot scripts/fig_envelope.gp
-gnuplot scripts/fig_modes.gp
-gnuplot scripts/fig_forces.gp
+for gp in fig_envelope fig_modes fig_forces; do   # the scripts name files in $out
+  (cd "$out" && gnuplot "$OLDPWD/scripts/$gp.gp")
+done
 rm -rf "$tmp"

@@ -250,8 +250,10 @@ static void gallop_exec(char *const argv[], int sig, const char *csv, int min_li
     _exit(127);
   }
   if (sig > 0) {
+    /* up to 300 s: a loaded machine (CI beside other jobs) can take a minute
+     * to reach the first row, and a signal before it tests nothing */
     const struct timespec nap = { 0, 20000000 };
-    for (int i = 0; i < 3000; i++) {
+    for (int i = 0; i < 15000; i++) {
       int lines = 0;
       FILE *f = fopen(csv, "r");
       if (f) {

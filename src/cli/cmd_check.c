@@ -10,6 +10,9 @@
 #include "system/system.h"
 #include "cli.h"
 
+typedef struct { int unused; } check_args;
+static const cli_option check_opts[] = { CLI_END };
+
 /* Bending boundary layer at a clamped end and the end element against it
  * (docs/theory.md, "Clamped ends and the first element").  The errors quoted
  * were measured on the benchmark at 16 uniform elements (end element
@@ -39,13 +42,12 @@ static void check_end_element(const gallop_model *m)
           m->path, h, h / ell, ell, 3.3 * f, 14.0 * f, 1.3 * f);
 }
 
-int cmd_check(int argc, char **argv)
+static int cmd_check(int argc, char **argv)
 {
-  if (argc != 3) {
-    fprintf(stderr, "usage: gallop check MODEL\n");
-    return 2;
-  }
-  gallop_model *m = cli_read_model(argv[2]);
+  check_args a = { 0 };
+  const char *model;
+  CLI_PARSE(&cli_cmd_check, argc, argv, &a, &model);
+  gallop_model *m = cli_read_model(model);
   if (!m) return 1;
   char err[512];
   gallop_system *s = system_create(m, err, sizeof err);
@@ -103,3 +105,11 @@ int cmd_check(int argc, char **argv)
   model_free(m);
   return 0;
 }
+
+const cli_command cli_cmd_check = {
+  "check", "MODEL", "validate a model file and print what it implies",
+  "Reads and validates the model and prints nodes, elements, free DOFs, Jacobian\n"
+  "non-zeros, reference length and mass; for a cable also H, sag, Irvine's lambda^2\n"
+  "and the first Irvine frequencies of each family.\n",
+  check_opts, cmd_check
+};

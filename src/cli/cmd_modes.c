@@ -11,6 +11,7 @@
  * frequency of the same name for a `cable` model, in still air).
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -40,33 +41,44 @@ static double irvine_hz(const gallop_model *m, const char *name)
   return NAN;
 }
 
-int cmd_modes(int argc, char **argv)
+typedef struct {
+  const char *out, *eigensolver, *shapes, *names, *vtk;
+  double W, vtk_amp;
+  int count, undamped;
+} modes_args;
+
+#define EIGENSOLVER_HELP \
+  "auto (default: LAPACK dggev, every mode, up to 1000\n" \
+  "unknowns; ARPACK shift-invert Arnoldi, the ~15 lowest modes, above), dense, arnoldi"
+
+static const cli_option modes_opts[] = {
+  { "--wind", "W", CLI_DOUBLE, offsetof(modes_args, W), CLI_WIND, "wind speed, m/s (default: the model's wind.speed)" },
+  { "--count", "N", CLI_INT, offsetof(modes_args, count), CLI_POSITIVE, "modes reported (default 12)" },
+  { "--undamped", NULL, CLI_FLAG, offsetof(modes_args, undamped), 0, "the undamped pencil (K, M) only" },
+  { "--eigensolver", "auto|dense|arnoldi", CLI_STRING, offsetof(modes_args, eigensolver), 0, EIGENSOLVER_HELP },
+  { "--out", "FILE", CLI_STRING, offsetof(modes_args, out), CLI_OUTPUT,
+    "write index,frequency_hz,damping_ratio,growth_rate,type (required)" },
+  { "--shapes", "FILE", CLI_STRING, offsetof(modes_args, shapes), CLI_OUTPUT,
+    "mode,type,frequency_hz,node,x0,ux_re,ux_im,...,rz_im" },
+  { "--modes", "NAME,...", CLI_STRING, offsetof(modes_args, names), 0,
+    "the modes of --shapes/--vtk (default: the --count first)" },
+  { "--vtk", "DIR", CLI_STRING, offsetof(modes_args, vtk), CLI_OUTDIR, "DIR/mode_NAME.pvd: each mode animated by phase" },
+  { "--vtk-amplitude", "A", CLI_DOUBLE, offsetof(modes_args, vtk_amp), 0,
+    "largest translation in the VTK frames, m (default 1)" },
+  CLI_END
+};
+
+static int cmd_modes(int argc, char **argv)
 {
-  const char *model_path = NULL, *out = NULL, *shapes = NULL, *names = NULL, *vtk = NULL;
-  double vtk_amp = 1.0;
-  double W = NAN;
-  int count = 12, undamped = 0;
-  modes_method method = MODES_AUTO;
-  for (int i = 2; i < argc; i++) {
-    if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
-    else if (!strcmp(argv[i], "--wind")) { W = cli_wind("--wind", i + 1 < argc ? argv[i + 1] : NULL); i++; }
-    else if (!strcmp(argv[i], "--count")) { count = cli_int_in("--count", i + 1 < argc ? argv[i + 1] : NULL, 1, 100000); i++; }
-    else if (!strcmp(argv[i], "--undamped")) undamped = 1;
-    else if (!strcmp(argv[i], "--shapes") && i + 1 < argc) shapes = argv[++i];
-    else if (!strcmp(argv[i], "--modes") && i + 1 < argc) names = argv[++i];
-    else if (!strcmp(argv[i], "--vtk") && i + 1 < argc) vtk = argv[++i];
-    else if (!strcmp(argv[i], "--vtk-amplitude")) { vtk_amp = cli_double("--vtk-amplitude", i + 1 < argc ? argv[i + 1] : NULL); i++; }
-    else if (!strcmp(argv[i], "--eigensolver")) { method = cli_eigensolver(i + 1 < argc ? argv[i + 1] : NULL); i++; }
-    else if (argv[i][0] == '-') { fprintf(stderr, "gallop modes: unknown option '%s'\n", argv[i]); return 2; }
-    else if (!model_path) model_path = argv[i];
-    else { fprintf(stderr, "gallop modes: unexpected argument '%s'\n", argv[i]); return 2; }
-  }
-  if (!model_path || !out) {
-    fprintf(stderr, "usage: gallop modes MODEL [--wind W] [--count N] [--undamped] "
-                    "[--eigensolver auto|dense|arnoldi]\n"
-                    "       [--shapes FILE] [--modes NAME,NAME,...] [--vtk DIR [--vtk-amplitude A]] --out FILE\n");
-    return 2;
-  }
+  modes_args a = { NULL, "auto", NULL, NULL, NULL, NAN, 1.0, 12, 0 };
+  const char *model_path;
+  CLI_PARSE(&cli_cmd_modes, argc, argv, &a, &model_path);
+  const char *out = a.out, *shapes = a.shapes, *names = a.names, *vtk = a.vtk;
+  const double vtk_amp = a.vtk_amp;
+  double W = a.W;
+  const int count = a.count, undamped = a.undamped;
+  const modes_method method = cli_eigensolver(a.eigensolver);
+  if (cli_require(&cli_cmd_modes, "--out", out)) return 2;
   gallop_model *m = cli_read_model(model_path);
   if (!m) return 1;
   if (isnan(W)) W = m->wind_speed;
@@ -134,3 +146,8 @@ int cmd_modes(int argc, char **argv)
   model_free(m);
   return status;
 }
+
+const cli_command cli_cmd_modes = {
+  "modes", "MODEL --out FILE [options]", "modes of the linearization at the static equilibrium at W",
+  "", modes_opts, cmd_modes
+};
