@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include "analysis/damping.h"
+#include "core/cmplx.h"
 #include "analysis/modes.h"
 #include "analysis/modes_arpack.h"
 #include "analysis/stability.h"
@@ -65,7 +66,8 @@ static void check_order(const modes_result *r, const char *what)
   cr_expect_eq(nosc, r->noscillatory, "%s: noscillatory %d, counted %d", what, r->noscillatory, nosc);
 }
 
-/* Every shape scaled so that its largest translation is exactly 1 (real). */
+/* Every shape scaled so that its largest translation is exactly 1 (real),
+ * the first one among those tied within MODES_NORM_TIE (modes.h). */
 static void check_normalized(const modes_result *r, const gallop_system *s, const char *what)
 {
   for (int k = 0; k < r->nmodes; k++) {
@@ -73,7 +75,9 @@ static void check_normalized(const modes_result *r, const gallop_system *s, cons
     int imax = -1;
     double vmax = 0.0;
     for (int i = 0; i < r->nq; i++)
-      if (s->is_trans[i] && hypot(re[i], im[i]) > vmax) { vmax = hypot(re[i], im[i]); imax = i; }
+      if (s->is_trans[i] && hypot(re[i], im[i]) > vmax) vmax = hypot(re[i], im[i]);
+    for (int i = 0; i < r->nq && imax < 0; i++)
+      if (s->is_trans[i] && hypot(re[i], im[i]) >= (1 - MODES_NORM_TIE) * vmax) imax = i;
     cr_assert(imax >= 0);
     cr_expect(fabs(re[imax] - 1.0) < 1e-14 && fabs(im[imax]) < 1e-14,
               "%s: %s: largest translation %.17g%+.3gi, not 1", what, r->modes[k].name, re[imax], im[imax]);

@@ -15,6 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../core/cmplx.h"
 #include "modes_arpack.h"
 
 extern void dggev_(const char *jobvl, const char *jobvr, const int *n, double *a, const int *lda,
@@ -166,19 +167,27 @@ static void classify(const gallop_system *s, const double complex *phi,
 }
 
 /* Scale a shape so that its largest translation (else its largest
- * component) becomes 1. */
+ * component) becomes 1 (modes.h, "Normalization").  Components within a
+ * relative MODES_NORM_TIE of the largest modulus count as equal and the
+ * first of them (lowest DOF index) is taken: a symmetric or antisymmetric
+ * mode has two mirrored components of equal modulus, and which of them
+ * rounding makes the larger depends on the LAPACK build; picking by index
+ * makes the sign of the shape the same with any of them. */
 static void normalize_shape(const gallop_system *s, double complex *phi)
 {
   int imax = -1;
-  double vmax = 0.0;
-  for (int pass = 0; pass < 2 && imax < 0; pass++)
-    for (int i = 0; i < s->nq; i++) {
-      if (pass == 0 && !s->is_trans[i]) continue;
-      const double a = cabs(phi[i]);
-      if (a > vmax) { vmax = a; imax = i; }
-    }
-  const double complex scale = imax >= 0 && vmax > 0 ? 1.0 / phi[imax] : 1.0;
+  for (int pass = 0; pass < 2 && imax < 0; pass++) {
+    double vmax = 0.0;
+    for (int i = 0; i < s->nq; i++)
+      if (pass == 1 || s->is_trans[i]) vmax = fmax(vmax, cabs(phi[i]));
+    if (!(vmax > 0)) continue;
+    for (int i = 0; i < s->nq && imax < 0; i++)
+      if ((pass == 1 || s->is_trans[i]) && cabs(phi[i]) >= (1.0 - MODES_NORM_TIE) * vmax) imax = i;
+  }
+  if (imax < 0) return;                    /* a zero (or non-finite) shape */
+  const double complex scale = 1.0 / phi[imax];
   for (int i = 0; i < s->nq; i++) phi[i] *= scale;
+  phi[imax] = 1.0;                         /* exactly, not 1 + rounding */
 }
 
 /* Keep shape k; `number` holds its slot until the modes are sorted. */

@@ -49,6 +49,7 @@
 
 #define MODES_S_MAX 1e7   /* |s| (1/s) beyond which an eigenvalue counts as infinite */
 #define MODES_OSC_TOL 1e-8 /* a pair with |Im s| <= this * |s| is two real eigenvalues */
+#define MODES_NORM_TIE 1e-6 /* moduli within this relative gap tie in the normalization */
 
 /* Arnoldi set: eigenvalues (a complex pair counts twice) nearest the real
  * shift 0, i.e. about 15 modes: for S1 (267 m) everything up to ~1.8 Hz
@@ -146,7 +147,15 @@ void modes_classify(const modes_classifier *k, const double *re, const double *i
 
 /* Scale the shape re + i im (nq entries each) so that its largest
  * translation (else its largest component) becomes 1: the normalization of
- * every modes_result shape. */
+ * every modes_result shape, of both eigensolvers, and so of the start of a
+ * run (modes_initial_motion).  The rule, which CSV writers of shapes rely
+ * on: phi is multiplied by 1 / phi_k, k the translational DOF of largest
+ * modulus, so that phi_k = 1 (real, positive); moduli within a relative
+ * MODES_NORM_TIE of the largest tie and the lowest DOF index among them
+ * wins (the node nearest the first support, then x before y before z).
+ * Without the tie rule the two mirrored, equal components of a symmetric
+ * or antisymmetric mode are chosen by rounding, and the shape's sign with
+ * them changes from one LAPACK build to another (docs/reliability.md). */
 void modes_normalize_shape(const gallop_system *s, double *re, double *im);
 
 void modes_result_free(modes_result *r);
