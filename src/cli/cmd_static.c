@@ -30,11 +30,24 @@ static int write_nodes(const char *path, const gallop_system *s, const double *q
   return fclose(f) != 0;
 }
 
+/* Relative wind speed the check state keeps at least (see perturbed_state). */
+#define JACOBIAN_CHECK_UREL 10.0
+
 /* A reproducible state near q: random translations (up to 0.1 % of the
  * element length: more would load the elements with axial forces whose
  * round-off hides the small aerodynamic terms), rotations (0.05 rad) and
- * velocities (0.5 m/s, 0.05 rad/s). */
-static void perturbed_state(const gallop_system *s, const double *q, double *qp, double *qd)
+ * velocities (0.5 m/s, 0.05 rad/s).
+ * Below a wind speed of JACOBIAN_CHECK_UREL (W = 0 above all) every node
+ * also moves against the wind at JACOBIAN_CHECK_UREL - W, so that the
+ * relative wind U = W e - v is as at JACOBIAN_CHECK_UREL: with U near 0 the
+ * forces q |U_n| U_n are only once differentiable (central differences
+ * across U_n = 0 are O(h), not O(h^2)), and they are so small against the
+ * round-off of the axial forces that no step resolves them (on S1 at
+ * W = 0: dF/dqdot 2.8e-5, dF/dW 7.5e-6 without the drift, 8.9e-8 and
+ * 4.1e-8 with it; the finer s1_64 and twist_mesh_64 need the full 10 m/s).
+ * F depends on W and v only through U, so this checks the same tangents
+ * (dF/dW = -dF/dv e). */
+static void perturbed_state(const gallop_system *s, const double *q, double W, double *qp, double *qd)
 {
   const double L = system_length_scale(s);
   unsigned long x = 12345;
@@ -47,13 +60,16 @@ static void perturbed_state(const gallop_system *s, const double *q, double *qp,
     qp[i] = q[i] + (t ? 0.002 * L : 0.1) * r1;
     qd[i] = t ? 1.0 * r2 : 0.1 * r2;
   }
+  const double drift = s->model->has_aero ? JACOBIAN_CHECK_UREL - fabs(W) : 0.0;
+  for (int g = 0; drift > 0 && g < 6 * s->nnodes; g++)
+    if (g % 6 < 3 && s->eq[g] >= 0) qd[s->eq[g]] -= drift * (W < 0 ? -1.0 : 1.0) * s->model->wind_dir[g % 6];
 }
 
 static int check_jacobian(gallop_system *s, const double *q, double W)
 {
   double *qp = malloc((size_t)s->nq * sizeof *qp), *qd = malloc((size_t)s->nq * sizeof *qd);
   if (!qp || !qd) { free(qp); free(qd); return 1; }
-  perturbed_state(s, q, qp, qd);
+  perturbed_state(s, q, W, qp, qd);
   jacobian_check_result res;
   gallop_params p = { W, 1.0 };
   const int rc = system_check_jacobian(s, qp, qd, p, 1e-6, &res);
@@ -66,6 +82,9 @@ static int check_jacobian(gallop_system *s, const double *q, double W)
   system_dof_name(s, res.worst_K_row, rowname, sizeof rowname);
   system_dof_name(s, res.worst_K_col, colname, sizeof colname);
   printf("jacobian_check_state = equilibrium + reproducible random perturbation, W = %g m/s\n", W);
+  if (s->model->has_aero && fabs(W) < JACOBIAN_CHECK_UREL)
+    printf("jacobian_check_drift = nodes moving at %g m/s against the wind (relative wind as at %g m/s: "
+           "|U|U is not smooth at U = 0)\n", JACOBIAN_CHECK_UREL - fabs(W), JACOBIAN_CHECK_UREL);
   printf("jacobian_error_dF_dq = %.3e (worst: row %s, column %s)\n", res.err_K, rowname, colname);
   system_dof_name(s, res.worst_C_row, rowname, sizeof rowname);
   system_dof_name(s, res.worst_C_col, colname, sizeof colname);

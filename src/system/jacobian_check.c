@@ -60,6 +60,15 @@ int system_check_jacobian(gallop_system *s, const double *q, const double *qd,
   memcpy(qq, q, (size_t)n * sizeof *qq);
   if (qd) memcpy(vv, qd, (size_t)n * sizeof *vv); else memset(vv, 0, (size_t)n * sizeof *vv);
   if ((rc = system_forces(s, qq, vv, p, r, K, C, FW))) goto out;
+  /* the aerodynamic forces vary on the scale of the relative wind
+   * |W e - v| <= |W| + max |v|: the rate and wind steps follow it */
+  double uref = fabs(p.W);
+  {
+    double vmax = 0.0;
+    for (int j = 0; j < n; j++)
+      if (system_is_translation(s, j)) vmax = fmax(vmax, fabs(vv[j]));
+    uref = fmax(1.0, uref + vmax);
+  }
 
   for (int pass = 0; pass < 2; pass++) {       /* 0: K (q columns), 1: C (qd columns) */
     double *x = pass == 0 ? qq : vv;
@@ -68,7 +77,7 @@ int system_check_jacobian(gallop_system *s, const double *q, const double *qd,
       /* Velocities: the aerodynamic forces vary on the scale of the wind
        * speed, while the residual carries axial forces many orders larger,
        * whose round-off would swamp a step of h m/s. */
-      const double hj = pass == 0 ? h * (trans ? L : 1.0) : 1000.0 * h * fmax(1.0, fabs(p.W));
+      const double hj = pass == 0 ? h * (trans ? L : 1.0) : 1000.0 * h * uref;
       const double x0 = x[j];
       x[j] = x0 + hj;
       if ((rc = system_forces(s, qq, vv, p, rp, NULL, NULL, NULL))) goto out;
@@ -95,7 +104,7 @@ int system_check_jacobian(gallop_system *s, const double *q, const double *qd,
     }
   }
   {
-    const double hw = h * fmax(1.0, fabs(p.W));
+    const double hw = h * uref;
     gallop_params pp = p, pm = p;
     pp.W += hw;
     pm.W -= hw;

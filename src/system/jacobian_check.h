@@ -17,8 +17,9 @@ typedef struct {
 } jacobian_check_result;
 
 /* Central differences with step h times the DOF's scale (the mean element
- * length for translations, 1 for rotations, 1000 max(1, W) for rates, with
- * a fourth-order stencil there).
+ * length for translations, 1 for rotations, 1000 U for rates, with a
+ * fourth-order stencil there, and U for the wind speed, where
+ * U = max(1, |W| + max |qd|) m/s bounds the relative wind).
  * Returns 0, or the assembly's error code. */
 int system_check_jacobian(gallop_system *s, const double *q, const double *qd,
                           gallop_params p, double h, jacobian_check_result *res);
