@@ -4,16 +4,19 @@
 #   make test    build and run the Criterion test suite
 #   make paper   regenerate the paper's figures and tables in results/
 #   make bench   performance benchmarks (not part of the tests)
+#   make test-sanitize, make fuzz, make CC=clang test, make test-repro
+#                reliability checks (docs/reliability.md; .ci/run runs them)
 
 CC       ?= gcc
 CFLAGS   ?= -O2 -g
 CFLAGS   += -std=c11 -Wall -Wextra -D_DEFAULT_SOURCE -I/usr/include/suitesparse -Isrc
+CFLAGS   += $(SANITIZE)
 LDLIBS   := -lsundials_idas -lsundials_cvode -lsundials_arkode -lsundials_kinsol \
             -lsundials_sunlinsolklu -lsundials_sunlinsoldense -lsundials_sunmatrixsparse \
             -lsundials_sunmatrixdense -lsundials_nvecserial -lsundials_generic \
             -lklu -larpack -lnlopt -llapack -lblas -lconfig -lgsl -lgslcblas -lm
 
-BUILD    := build
+BUILD    := build$(if $(findstring clang,$(notdir $(firstword $(CC)))),-clang)
 DEBS     := gcc libc6-dev libsundials-dev libsuitesparse-dev libnlopt-dev liblapack-dev libconfig-dev \
             libgsl-dev gnuplot-nox libcriterion-dev libarpack2-dev
 
@@ -84,5 +87,65 @@ install: $(GALLOP)
 
 clean:
 	rm -rf $(BUILD)
+
+# ---- reliability: sanitizers, fuzzing, clang, reproducibility (issue 14) ----
+# Each has its own build directory, so none of them touches build/.
+SAN_FLAGS  := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+FUZZ_FLAGS := -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+FUZZ_TIME  ?= 60
+FUZZ_DEBS  := clang libclang-rt-14-dev
+FUZZERS    := model table
+OPENBLAS_DEB := libopenblas0-pthread
+LSAN_ENV   := LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0
+
+.PHONY: test-sanitize test-clang fuzz fuzz-build fuzz-replay fuzz-deps test-repro
+
+# The suite under ASan + UBSan (gcc): any report aborts the test's worker,
+# which Criterion counts as a crash, and the run fails (docs/reliability.md).
+test-sanitize: deps
+	$(MAKE) --no-print-directory BUILD=build-san SANITIZE="$(SAN_FLAGS)" build-san/test_gallop
+	ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:$(ASAN_OPTIONS) $(LSAN_ENV) \
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:abort_on_error=1:$(UBSAN_OPTIONS) \
+	  build-san/test_gallop --jobs $(JOBS)
+
+test-clang: fuzz-deps
+	$(MAKE) --no-print-directory CC=clang test
+
+fuzz-deps:
+	@$(MAKE) --no-print-directory deps DEBS="$(FUZZ_DEBS)"
+
+$(BUILD)/fuzz_%: tests/fuzz/fuzz_%.c tests/fuzz/fuzz_io.c $(BUILD)/libgallop.a
+	$(CC) $(CFLAGS) -fsanitize=fuzzer -o $@ $^ $(LDLIBS)
+
+fuzz-build: fuzz-deps
+	$(MAKE) --no-print-directory BUILD=build-fuzz CC=clang SANITIZE="$(FUZZ_FLAGS)" \
+	  $(FUZZERS:%=build-fuzz/fuzz_%)
+
+# The committed corpus replayed (every input must pass), then a campaign of
+# FUZZ_TIME seconds per harness; new inputs go to build-fuzz/corpus_*, crash
+# reproducers to build-fuzz/ (crash-*, leak-*, timeout-*, oom-*).
+fuzz-replay: fuzz-build
+	for f in $(FUZZERS); do $(LSAN_ENV) \
+	  build-fuzz/fuzz_$$f -runs=0 -rss_limit_mb=2048 -timeout=10 tests/fuzz/corpus_$$f || exit 1; done
+
+fuzz: fuzz-replay
+	for f in $(FUZZERS); do mkdir -p build-fuzz/corpus_$$f; $(LSAN_ENV) \
+	  build-fuzz/fuzz_$$f -max_total_time=$(FUZZ_TIME) -rss_limit_mb=2048 -timeout=10 -max_len=8192 \
+	    -dict=tests/fuzz/gallop.dict -artifact_prefix=build-fuzz/ -print_final_stats=1 \
+	    build-fuzz/corpus_$$f tests/fuzz/corpus_$$f || exit 1; done
+
+# One short run under reference LAPACK and OpenBLAS (tests/scripts/repro_lapack.sh).
+# OpenBLAS is the installed $(OPENBLAS_DEB) if there is one, else that Debian
+# package unpacked into build/openblas, NOT installed: installing it would
+# switch the system's liblapack.so.3 alternative for every program.
+test-repro: deps
+	$(MAKE) --no-print-directory $(GALLOP)
+	@ob=/usr/lib/$$(gcc -print-multiarch)/openblas-pthread; \
+	if [ ! -e $$ob/liblapack.so.3 ]; then ob=$(CURDIR)/$(BUILD)/openblas/usr/lib/$$(gcc -print-multiarch)/openblas-pthread; \
+	  if [ ! -e $$ob/liblapack.so.3 ]; then mkdir -p $(BUILD)/openblas && \
+	    (cd $(BUILD)/openblas && apt-get download -q $(OPENBLAS_DEB) && dpkg-deb -x $(OPENBLAS_DEB)_*.deb .) || \
+	    echo "test-repro: could not fetch $(OPENBLAS_DEB)"; fi; fi; \
+	tests/scripts/repro_lapack.sh $(GALLOP) $$ob
+# ---- end of the reliability block ----
 
 -include $(DEPS)
