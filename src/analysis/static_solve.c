@@ -135,8 +135,38 @@ int static_solver_solve(static_solver *ss, double *q, gallop_params p, static_re
   return rc;
 }
 
-/* Load stepping on lambda at fixed W, halving a failed increment.
- * Returns 0 when lambda = 1 is reached. */
+/* One step of a path in (W, lambda): the solve from q, kept only if no
+ * rotational DOF moved by more than STATIC_MAX_ROTATION_STEP (else q is
+ * restored and the step counts as failed: a possible branch jump).  With
+ * rebase the rotations of q are increments from the last base already;
+ * without it the difference of rotation vectors is the increment to first
+ * order, which is what the bound needs. */
+static int path_step(static_solver *ss, gallop_system *s, double *q, gallop_params p, static_result *res)
+{
+  const size_t bytes = (size_t)s->nq * sizeof *q;
+  double *q0 = malloc(bytes);
+  if (!q0) { snprintf(res->message, sizeof res->message, "out of memory"); return 1; }
+  memcpy(q0, q, bytes);
+  int rc = static_solver_solve(ss, q, p, res);
+  double dmax = 0.0;
+  for (int i = 0; rc == 0 && i < s->nq; i++)
+    if (!system_is_translation(s, i)) dmax = fmax(dmax, fabs(q[i] - q0[i]));
+  if (rc == 0 && !(dmax <= STATIC_MAX_ROTATION_STEP)) {
+    memcpy(q, q0, bytes);
+    res->refused++;
+    snprintf(res->message, sizeof res->message,
+             "static: the step to W = %g m/s, load factor %g converged with a rotation increment of %.3g deg "
+             "(more than %.3g deg: possibly another branch), and halving it %d times did not make it smaller",
+             p.W, p.lambda, dmax * 180.0 / M_PI, STATIC_MAX_ROTATION_STEP * 180.0 / M_PI, ss->opt.max_bisections);
+    rc = 1;
+  } else if (rc == 0)
+    res->max_rotation_step = fmax(res->max_rotation_step, dmax);
+  free(q0);
+  return rc;
+}
+
+/* Load stepping on lambda at fixed W, halving a failed (or refused)
+ * increment.  Returns 0 when lambda = 1 is reached. */
 static int step_load(static_solver *ss, gallop_system *s, double *q, double W, const static_options *o,
                      static_result *res)
 {
@@ -146,7 +176,7 @@ static int step_load(static_solver *ss, gallop_system *s, double *q, double W, c
   while (lambda < 1.0 - 1e-12) {
     const double target = fmin(1.0, lambda + dl);
     gallop_params p = { W, target };
-    if (static_solver_solve(ss, q, p, res) == 0) {
+    if (path_step(ss, s, q, p, res) == 0) {
       lambda = target;
       res->lambda = lambda;
       if (o->rebase) system_rebase(s, q);
@@ -168,7 +198,7 @@ static int step_wind(static_solver *ss, gallop_system *s, double *q, double W, c
   while (w < W - 1e-12) {
     const double target = fmin(W, w + dw);
     gallop_params p = { target, 1.0 };
-    if (static_solver_solve(ss, q, p, res) == 0) {
+    if (path_step(ss, s, q, p, res) == 0) {
       w = target;
       if (o->rebase) system_rebase(s, q);
       dw *= 2.0;

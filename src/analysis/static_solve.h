@@ -9,6 +9,15 @@
 
 #include "../system/system.h"
 
+/* Largest rotation increment (rad, any rotational DOF) a load or wind step
+ * may make.  A converged step that rotates a node by more is refused and
+ * its increment halved, as a failed one: Newton started far from the
+ * solution can converge on another branch (an eccentric line at ice angle
+ * 50 deg: twist +151 deg in one step, -112 deg in 5 or 20; test_branch.c),
+ * and small steps follow the load path continuously, so the result does
+ * not depend on static.steps.  res->refused counts such steps. */
+#define STATIC_MAX_ROTATION_STEP 0.5
+
 typedef struct {
   int steps;            /* load steps from lambda = 0 to 1 (>= 1)              */
   int max_iters;        /* Newton iterations allowed per solve                */
@@ -25,6 +34,10 @@ typedef struct {
   long newton_iters;    /* Newton iterations, summed over the solves          */
   long jac_evals;
   int solves;           /* KINSOL calls (load steps incl. bisections)         */
+  int refused;          /* converged steps refused for a rotation increment
+                           above STATIC_MAX_ROTATION_STEP (possible branch
+                           jumps), each followed by a halved increment        */
+  double max_rotation_step; /* largest rotation increment accepted, rad       */
   double fnorm;         /* scaled residual of the last solve                  */
   char message[640];    /* on failure: which solver, where, and why           */
 } static_result;

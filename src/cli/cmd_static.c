@@ -165,6 +165,8 @@ int cmd_static(int argc, char **argv)
   printf("load_factor = %.6g\n", res.lambda);
   printf("newton_iterations = %ld\n", res.newton_iters);
   printf("kinsol_solves = %d\n", res.solves);
+  printf("refused_steps = %d (rotation increment above %.3g deg: possible branch jump, step halved)\n",
+         res.refused, STATIC_MAX_ROTATION_STEP * 180.0 / M_PI);
   printf("scaled_residual = %.3e\n", res.fnorm);
   if (rc) fprintf(stderr, "gallop static: %s\n", res.message);
 
