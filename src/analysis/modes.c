@@ -217,6 +217,19 @@ void modes_classifier_free(modes_classifier *k)
   k->mirror = NULL;
 }
 
+/* A Rayleigh relaxation of the massless rotations (modes.h): oscillatory
+ * only by a small imaginary part, with zeta > MODES_RELAX_ZETA and sigma
+ * within MODES_RELAX_WINDOW of -1/b.  A physical mode under C = a M + b K0
+ * has sigma = -(a + b w0^2)/2 and zeta = a/(2 w0) + b w0/2, so zeta > 0.99
+ * needs w0 > 1.98/b and then sigma < -1.96/b: no physical mode passes
+ * both tests (aerodynamic damping is negligible at w0 ~ 1/b). */
+static int relaxation_mode(const gallop_system *s, const gallop_mode *md)
+{
+  const double b = s->ray_b;
+  return md->oscillatory && !(s->model->rotary_inertia > 0) && b > 0 && md->zeta > MODES_RELAX_ZETA &&
+         fabs(md->sigma * b + 1.0) < MODES_RELAX_WINDOW;
+}
+
 void modes_classify(const modes_classifier *k, const double *re, const double *im, gallop_mode *md)
 {
   const int nq = k->s->nq;
@@ -229,6 +242,10 @@ void modes_classify(const modes_classifier *k, const double *re, const double *i
   for (int i = 0; i < nq; i++) phi[i] = CMPLX(re[i], im ? im[i] : 0.0);
   classify(k->s, phi, k->c, k->n, k->o, k->mirror, md);
   free(phi);
+  if (!md->spurious && relaxation_mode(k->s, md)) {
+    strcpy(md->family, "relaxation");
+    md->spurious = 1;
+  }
 }
 
 void modes_normalize_shape(const gallop_system *s, double *re, double *im)

@@ -32,6 +32,15 @@
  * air, complex or even unstable away from the still-air state whose K0 is in
  * the damping), named `massless-rotation`, marked spurious and left out of
  * the growth rate of modes_least_stable.
+ * The same massless rotations relax, through b K0, in modes that are not
+ * torsion-dominated either: s = -1/b (1 +- a small imaginary part), an
+ * in-plane-looking shape with zeta ~ 1 (0.99999 on verification/line_400m
+ * at 8 m/s, sigma = -423.5 1/s against 1/b = 423.1).  Any oscillatory mode
+ * with zeta > MODES_RELAX_ZETA and |sigma b + 1| < MODES_RELAX_WINDOW (b the
+ * Rayleigh stiffness coefficient, massless rotations only) is named
+ * `relaxation`, and marked spurious like `massless-rotation`: it is left
+ * out of the physical numbering and of modes_least_stable.  No mode of
+ * a Rayleigh-damped structure meets both tests (modes.c, relaxation_mode).
  * Numbering within each family is by increasing frequency ("out-of-plane-1").
  *
  * Two eigensolvers fill the same modes_result (docs/stability.md, section 1):
@@ -50,6 +59,8 @@
 #define MODES_S_MAX 1e7   /* |s| (1/s) beyond which an eigenvalue counts as infinite */
 #define MODES_OSC_TOL 1e-8 /* a pair with |Im s| <= this * |s| is two real eigenvalues */
 #define MODES_NORM_TIE 1e-6 /* moduli within this relative gap tie in the normalization */
+#define MODES_RELAX_ZETA 0.99  /* a relaxation mode is damped more than this ...        */
+#define MODES_RELAX_WINDOW 0.5 /* ... with sigma b in (-1 - this, -1 + this)            */
 
 /* Arnoldi set: eigenvalues (a complex pair counts twice) nearest the real
  * shift 0, i.e. about 15 modes: for S1 (267 m) everything up to ~1.8 Hz
@@ -70,10 +81,10 @@ typedef struct {
   double freq_hz;      /* omega / 2 pi                                         */
   double zeta;         /* damping ratio -Re(s)/|s|                             */
   int oscillatory;     /* 0 for a real eigenvalue                              */
-  int spurious;        /* 1 for a massless-rotation mode (see below)           */
+  int spurious;        /* 1 for a massless-rotation or relaxation mode (below)  */
   char family[32];     /* out-of-plane, in-plane-symmetric, in-plane-antisymmetric,
                           torsional, in-plane (no mirror map), massless-rotation,
-                          non-oscillatory                                      */
+                          relaxation, non-oscillatory                          */
   int number;          /* 1-based within the family                            */
   char name[48];       /* family-number                                        */
   double frac_out, frac_in, frac_tor;  /* E_o, E_c + E_n, E_t over their sum    */

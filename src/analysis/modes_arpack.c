@@ -92,6 +92,8 @@ static void keep_eig(arpack_result *res, const modes_classifier *k, double sr, d
   gallop_mode md;
   memset(&md, 0, sizeof md);
   md.oscillatory = oscillatory;
+  md.sigma = e->sigma;   /* the relaxation test reads sigma and zeta */
+  md.zeta = hypot(e->sigma, e->omega) > 0 ? -e->sigma / hypot(e->sigma, e->omega) : 0.0;
   modes_classify(k, re, im, &md);
   e->spurious = md.spurious;
   res->neig++;
