@@ -4,7 +4,8 @@
 #   make test    build and run the Criterion test suite
 #   make paper   regenerate the paper's figures and tables in results/
 #   make bench   performance benchmarks (not part of the tests)
-#   make test-sanitize, make fuzz, make CC=clang test, make test-repro
+#   make test-sanitize, make fuzz, make CC=clang test, make test-repro,
+#   make test-scripts
 #                reliability checks (docs/reliability.md; .ci/run runs them)
 
 CC       ?= gcc
@@ -90,7 +91,7 @@ clean:
 
 # ---- reliability: sanitizers, fuzzing, clang, reproducibility (issue 14) ----
 # Each has its own build directory, so none of them touches build/.
-SAN_FLAGS  := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+SAN_FLAGS  := -O1 -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 FUZZ_FLAGS := -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 FUZZ_TIME  ?= 60
 FUZZ_DEBS  := clang libclang-rt-14-dev
@@ -98,7 +99,7 @@ FUZZERS    := model table
 OPENBLAS_DEB := libopenblas0-pthread
 LSAN_ENV   := LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0
 
-.PHONY: test-sanitize test-clang fuzz fuzz-build fuzz-replay fuzz-deps test-repro
+.PHONY: test-sanitize test-clang fuzz fuzz-build fuzz-replay fuzz-deps test-repro test-scripts
 
 # The suite under ASan + UBSan (gcc): any report aborts the test's worker,
 # which Criterion counts as a crash, and the run fails (docs/reliability.md).
@@ -133,6 +134,11 @@ fuzz: fuzz-replay
 	  build-fuzz/fuzz_$$f -max_total_time=$(FUZZ_TIME) -rss_limit_mb=2048 -timeout=10 -max_len=8192 \
 	    -dict=tests/fuzz/gallop.dict -artifact_prefix=build-fuzz/ -print_final_stats=1 \
 	    build-fuzz/corpus_$$f tests/fuzz/corpus_$$f || exit 1; done
+
+# Command-line checks that need the gallop binary (tests/scripts/).
+test-scripts: deps
+	$(MAKE) --no-print-directory $(GALLOP)
+	tests/scripts/check_jacobian.sh $(GALLOP)
 
 # One short run under reference LAPACK and OpenBLAS (tests/scripts/repro_lapack.sh).
 # OpenBLAS is the installed $(OPENBLAS_DEB) if there is one, else that Debian

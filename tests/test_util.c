@@ -40,3 +40,33 @@ double tu_rand(unsigned long *state)
   *state = *state * 6364136223846793005UL + 1442695040888963407UL;
   return (double)(*state >> 11) * (1.0 / 9007199254740992.0) - 0.5;
 }
+
+/* Under AddressSanitizer (make test-sanitize): LeakSanitizer checks each
+ * Criterion worker at its exit, where a leak of a test or of the library
+ * is reported, but not the runner process, which runs no code of gallop's
+ * and whose own leaks inside libcriterion are not ours (tests/lsan.supp
+ * says why they cannot be suppressed by name).  The workers are this
+ * binary re-executed as "boxfort-worker". */
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TU_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(TU_ASAN)
+#include <fcntl.h>
+#include <string.h>
+#include <unistd.h>
+
+int __lsan_is_turned_off(void);
+int __lsan_is_turned_off(void)
+{
+  char name[32] = "";
+  const int fd = open("/proc/self/cmdline", O_RDONLY);
+  if (fd >= 0) {
+    const ssize_t n = read(fd, name, sizeof name - 1);
+    name[n > 0 ? n : 0] = '\0';
+    close(fd);
+  }
+  return strcmp(name, "boxfort-worker") != 0;
+}
+#endif
