@@ -156,7 +156,7 @@ static int path_step(static_solver *ss, gallop_system *s, double *q, gallop_para
     res->refused++;
     snprintf(res->message, sizeof res->message,
              "static: the step to W = %g m/s, load factor %g converged with a rotation increment of %.3g deg "
-             "(more than %.3g deg: possibly another branch), and halving it %d times did not make it smaller",
+             "(more than %.3g deg: possibly another branch); refused, and the step halved (%d halvings allowed)",
              p.W, p.lambda, dmax * 180.0 / M_PI, STATIC_MAX_ROTATION_STEP * 180.0 / M_PI, ss->opt.max_bisections);
     rc = 1;
   } else if (rc == 0)
