@@ -90,7 +90,8 @@ clean:
 	rm -rf $(BUILD)
 
 # ---- reliability: sanitizers, fuzzing, clang, reproducibility (issue 14) ----
-# Each has its own build directory, so none of them touches build/.
+# The sanitizer, clang and fuzz builds have build directories of their own
+# (build-san/, build-clang/, build-fuzz/), so they never mix with build/.
 SAN_FLAGS  := -O1 -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 FUZZ_FLAGS := -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 FUZZ_TIME  ?= 60
