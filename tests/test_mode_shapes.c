@@ -21,11 +21,7 @@
 #include "test_util.h"
 
 #define NMODES 10
-#ifdef MODES_NORM_TIE
 #define TIE MODES_NORM_TIE
-#else
-#define TIE 1e-9
-#endif
 
 Test(mode_shapes, rayleigh_quotient_and_normalization)
 {
@@ -85,13 +81,12 @@ Test(mode_shapes, rayleigh_quotient_and_normalization)
       for (int dd = 0; dd < 3; dd++) vmax = fmax(vmax, hypot(c[2 * dd], c[2 * dd + 1]));
     }
     /* the normalization rule */
-    int found = 0, ties = 0, some_tied_is_one = 0;
+    int found = 0, ties = 0;
     for (int n = 0; n < s->nnodes; n++)
       for (int dd = 0; dd < 3; dd++) {
         const double a = hypot(comp[n][2 * dd], comp[n][2 * dd + 1]);
         if (a >= (1.0 - TIE) * vmax) {
           if (!found) first = comp[n][2 * dd] + I * comp[n][2 * dd + 1];
-          some_tied_is_one |= comp[n][2 * dd] > 0.0 && fabs(comp[n][2 * dd + 1]) <= 1e-12 * comp[n][2 * dd];
           found = 1;
           ties++;
         }
@@ -99,18 +94,10 @@ Test(mode_shapes, rayleigh_quotient_and_normalization)
     tie_cases += ties > 1;
     cr_assert(found);
     free(comp);
-#ifdef MODES_NORM_TIE
     /* the deterministic rule (modes.h): ties broken by the lowest DOF index */
     cr_expect(creal(first) > 0.0 && fabs(cimag(first)) <= 1e-12 * fabs(creal(first)),
               "%s: the first largest translation is %.17g%+.17gi, not real and positive (%d tied)", type,
               creal(first), cimag(first), ties);
-#else
-    /* PENDING the tie-break of branch issue-14b (MODES_NORM_TIE in modes.h): until it is merged
-     * the scaled component is whichever of two mirrored, equal-modulus ones rounding makes the
-     * larger, so only "one of the largest translations is real and positive" can be asserted. */
-    (void)first;
-    cr_expect(some_tied_is_one, "%s: no largest translation is real and positive (%d tied)", type, ties);
-#endif
     /* Rayleigh quotient w^2 = phi^H K phi / phi^H M phi */
     double complex num = 0.0;
     for (int j = 0; j < s->nq; j++)
