@@ -126,6 +126,10 @@ say "S1 at 10 m/s: support loads, tensions, envelope and mode shapes (scripts/lo
 GALLOP="$GALLOP" scripts/loads_s1.sh
 say "S1 at 10 m/s: the animated GIF (scripts/gif_s1.sh)"
 GALLOP="$GALLOP" scripts/gif_s1.sh
+# The maps of the onset over ice angle x eccentricity and against the wind's
+# yaw (gallop study on 2 MPI ranks, issue 15): results/onset_map.csv, .png
+say "onset maps (gallop study, scripts/onset_map.sh)"
+GALLOP="$GALLOP" scripts/onset_map.sh
 rm -rf "$tmp"
 say "done in $(( $(date +%s) - start )) s"
 echo "make paper took $(( $(date +%s) - start )) s"

@@ -9,8 +9,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../model/mesh_cable.h"
-#include "../model/mesh_frames.h"
+#include "analysis/continuation.h"
+#include "model/mesh_cable.h"
+#include "model/mesh_frames.h"
 
 void onset_options_default(onset_options *o)
 {
@@ -135,11 +136,12 @@ static int locate(stability_ctx *c, const onset_options *o, const stability_poin
 int onset_find(stability_ctx *c, const onset_options *o, onset_result *res)
 {
   memset(res, 0, sizeof *res);
-  if (!(o->step > 0) || o->B < o->A || o->A < 0) {
-    snprintf(c->err, sizeof c->err, "onset: bad wind range %g:%g (step %g)", o->A, o->B, o->step);
+  const int n = o->A >= 0 ? cont_grid_points(o->A, o->B, o->step) : -1;
+  if (n < 0) {
+    snprintf(c->err, sizeof c->err, "onset: bad wind range %g:%g (step %g; at most %d points)", o->A, o->B,
+             o->step, CONT_MAX_GRID);
     return -1;
   }
-  const int n = (int)floor((o->B - o->A) / o->step + 1e-9) + 1;
   res->sweep = calloc((size_t)n, sizeof *res->sweep);
   if (!res->sweep) { snprintf(c->err, sizeof c->err, "onset: out of memory"); return -1; }
   for (int k = 0; k < n; k++) {
@@ -163,7 +165,7 @@ int onset_find(stability_ctx *c, const onset_options *o, onset_result *res)
 
 void onset_set_ice_angle(gallop_model *m, double angle_deg)
 {
-  const double delta = (angle_deg - m->ice_angle) * M_PI / 180.0;
+  const double delta = angle_deg - m->ice_angle;
   if (delta == 0.0) return;
   double *t = malloc(3 * (size_t)m->nnodes * sizeof *t);
   if (!t) return;
@@ -171,20 +173,11 @@ void onset_set_ice_angle(gallop_model *m, double angle_deg)
                         m->gravity[2] * m->gravity[2]);
   if (m->is_cable) mesh_cable_tangents(m, m->mass * g, t);
   else if (mesh_chord_tangents(m->nnodes, m->nelem, m->X, m->elem, t) < 0) { free(t); return; }
-  const double cd = cos(delta), sd = sin(delta);
+  /* the reader's rotation (mesh_ice_axis), applied to the current axis,
+   * which is normal to the tangent already */
   for (int i = 0; i < m->nnodes; i++) {
-    const double *ti = t + 3 * i;
-    double *a = m->A0 + 3 * i;
-    const double ta = ti[0] * a[0] + ti[1] * a[1] + ti[2] * a[2];
-    const double txa[3] = { ti[1] * a[2] - ti[2] * a[1], ti[2] * a[0] - ti[0] * a[2],
-                            ti[0] * a[1] - ti[1] * a[0] };
-    double r[3], nr = 0.0;
-    for (int k = 0; k < 3; k++) {   /* Rodrigues */
-      r[k] = cd * a[k] + sd * txa[k] + (1.0 - cd) * ta * ti[k];
-      nr += r[k] * r[k];
-    }
-    nr = sqrt(nr);
-    for (int k = 0; k < 3; k++) a[k] = r[k] / nr;
+    double r[3];
+    if (!mesh_ice_axis(t + 3 * i, m->A0 + 3 * i, delta, r)) memcpy(m->A0 + 3 * i, r, sizeof r);
   }
   m->ice_angle = angle_deg;
   free(t);

@@ -20,7 +20,7 @@
 #ifndef GALLOP_REACTIONS_H
 #define GALLOP_REACTIONS_H
 
-#include "../system/system.h"
+#include "system/system.h"
 
 typedef struct {
   gallop_system *s;

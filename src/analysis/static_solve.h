@@ -7,7 +7,7 @@
 #ifndef GALLOP_STATIC_SOLVE_H
 #define GALLOP_STATIC_SOLVE_H
 
-#include "../system/system.h"
+#include "system/system.h"
 
 /* Largest rotation increment (rad, any rotational DOF) a load or wind step
  * may make.  A converged step that rotates a node by more is refused and

@@ -20,9 +20,11 @@ const char *sweep_state_name(sweep_state s)
 
 void sweep_options_default(sweep_options *o)
 {
-  o->rtol = 1e-6;
-  o->atol = 1e-8;
-  o->output_step = 0.05;
+  dyn_options d;   /* the integration defaults are those of every run */
+  dyn_options_default(&d);
+  o->rtol = d.rtol;
+  o->atol = d.atol;
+  o->output_step = d.output_step;
   o->t_max = 3000.0;
   o->cycles = 5;
   o->tol = 2e-3;
@@ -30,6 +32,7 @@ void sweep_options_default(sweep_options *o)
   o->seed_amplitude = 0.01;
   o->qp_tol = 0.01;
   o->keep_cycles = 2;
+  o->interrupted = NULL;
 }
 
 struct sweep_ctx {
@@ -70,6 +73,7 @@ typedef struct {
   int dom;
   int seeded;               /* started from a seed                             */
   double *ylast;
+  int interrupted;          /* o->interrupted stopped the run                  */
 } monitor;
 
 static int push_sample(monitor *mo, double t, double y, double z)
@@ -220,6 +224,10 @@ static int decide(const sweep_options *o, const stream *s, sweep_state *state, i
 static int monitor_row(void *ctx, double t, const double *y)
 {
   monitor *mo = ctx;
+  if (mo->o->interrupted && mo->o->interrupted()) {
+    mo->interrupted = 1;
+    return 1;
+  }
   double h[5];
   dyn_stations_eval(&mo->st, y, h);
   memcpy(mo->ylast, y, (size_t)mo->c->n * sizeof *y);
@@ -244,6 +252,10 @@ static int monitor_row(void *ctx, double t, const double *y)
 
 sweep_ctx *sweep_create(gallop_model *m, const sweep_options *o, char *err, size_t errlen)
 {
+  if (o->cycles < 1 || o->cycles > SWEEP_MAX_CYCLES || o->keep_cycles < 0 || o->keep_cycles > SWEEP_MAX_CYCLES) {
+    snprintf(err, errlen, "sweep: cycles must lie within [1, %d] (got %d)", SWEEP_MAX_CYCLES, o->cycles);
+    return NULL;
+  }
   sweep_ctx *c = calloc(1, sizeof *c);
   if (!c) { snprintf(err, errlen, "sweep: out of memory"); return NULL; }
   c->o = *o;
@@ -279,6 +291,8 @@ void sweep_reset(sweep_ctx *c) { c->have_state = 0; }
 
 stability_ctx *sweep_stability(sweep_ctx *c) { return c->sc; }
 
+const double *sweep_last_state(const sweep_ctx *c) { return c->y_end; }
+
 /* dq, qd: the least stable mode at the current equilibrium, or a geometric
  * shape if the eigenproblem fails. */
 static int seed(sweep_ctx *c, double W, char *err, size_t errlen)
@@ -297,7 +311,7 @@ static int seed(sweep_ctx *c, double W, char *err, size_t errlen)
     }
     modes_result_free(&mr);
   }
-  return dyn_mode_shape(s, c->sc->q, "in-plane-symmetric-1", amp, c->dq, err, errlen);
+  return dyn_sine_shape(s, c->sc->q, "in-plane-symmetric-1", amp, c->dq, err, errlen);
 }
 
 static void window_measures(const monitor *mo, const sweep_options *o, sweep_point *pt)
@@ -315,23 +329,30 @@ static void window_measures(const monitor *mo, const sweep_options *o, sweep_poi
     if (k - N >= 0 && s->amp[j] > 0.0 && s->amp[k] > 0.0)
       pt->growth = log(s->amp[k] / s->amp[j]) / (s->tpk[k] - s->tpk[j]);
   }
+  sweep_orbit_size(mo->sy + i0, mo->sz + i0, i1 - i0 + 1, &pt->amplitude, &pt->amplitude_y,
+                   &pt->amplitude_z);
+}
+
+void sweep_orbit_size(const double *y, const double *z, long n, double *amp, double *amp_y,
+                      double *amp_z)
+{
   double ylo = INFINITY, yhi = -INFINITY, zlo = INFINITY, zhi = -INFINITY, d2 = 0.0;
-  for (long i = i0; i <= i1; i++) {
-    ylo = fmin(ylo, mo->sy[i]);
-    yhi = fmax(yhi, mo->sy[i]);
-    zlo = fmin(zlo, mo->sz[i]);
-    zhi = fmax(zhi, mo->sz[i]);
+  for (long i = 0; i < n; i++) {
+    ylo = fmin(ylo, y[i]);
+    yhi = fmax(yhi, y[i]);
+    zlo = fmin(zlo, z[i]);
+    zhi = fmax(zhi, z[i]);
   }
   /* the orbit's diameter: pairs, on at most ~600 points */
-  const long stride = (i1 - i0) / 600 + 1;
-  for (long i = i0; i <= i1; i += stride)
-    for (long j = i + stride; j <= i1; j += stride) {
-      const double dy = mo->sy[i] - mo->sy[j], dz = mo->sz[i] - mo->sz[j];
+  const long stride = (n - 1) / 600 + 1;
+  for (long i = 0; i < n; i += stride)
+    for (long j = i + stride; j < n; j += stride) {
+      const double dy = y[i] - y[j], dz = z[i] - z[j];
       d2 = fmax(d2, dy * dy + dz * dz);
     }
-  pt->amplitude = 0.5 * sqrt(d2);
-  pt->amplitude_y = 0.5 * (yhi - ylo);
-  pt->amplitude_z = 0.5 * (zhi - zlo);
+  *amp = 0.5 * sqrt(d2);
+  *amp_y = 0.5 * (yhi - ylo);
+  *amp_z = 0.5 * (zhi - zlo);
 }
 
 int sweep_speed(sweep_ctx *c, double W, int direction, sweep_point *pt, char *err, size_t errlen)
@@ -377,6 +398,9 @@ int sweep_speed(sweep_ctx *c, double W, int direction, sweep_point *pt, char *er
   if (rc) {
     snprintf(err, errlen, "W = %g m/s: %s", W, res.message);
     status = 1;
+  } else if (mo.interrupted) {
+    snprintf(err, errlen, "W = %g m/s, t = %.6g s", W, res.t);
+    status = 2;
   } else {
     pt->t_end = res.t;
     pt->steps = res.stats.steps;

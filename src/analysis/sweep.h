@@ -55,8 +55,8 @@ typedef enum {
 const char *sweep_state_name(sweep_state s);
 
 typedef struct {
-  double rtol, atol;        /* IDA tolerances (1e-6, 1e-8)                      */
-  double output_step;       /* s between samples of the l/4 displacement (0.05) */
+  double rtol, atol;        /* IDA tolerances (dyn_options_default)             */
+  double output_step;       /* s between samples of the l/4 displacement (idem) */
   double t_max;             /* time limit per speed, s (3000)                   */
   int cycles;               /* N (5)                                            */
   double tol;               /* relative amplitude change (2e-3)                 */
@@ -64,7 +64,12 @@ typedef struct {
   double seed_amplitude;    /* m, perturbation from rest (0.01)                 */
   double qp_tol;            /* quasi-periodic mean drift (0.01)                 */
   int keep_cycles;          /* cycles of trajectory kept for the caller (2)    */
+  int (*interrupted)(void); /* polled at every sample: nonzero stops the speed
+                               (sweep_speed returns 2); NULL: never          */
 } sweep_options;
+
+/* The largest cycles N (the beat test looks at 6 N cycles). */
+#define SWEEP_MAX_CYCLES 10000
 
 void sweep_options_default(sweep_options *o);
 
@@ -97,10 +102,21 @@ sweep_ctx *sweep_create(gallop_model *m, const sweep_options *o, char *err, size
 void sweep_free(sweep_ctx *c);
 /* Forget the carried state: the next speed starts from a seed. */
 void sweep_reset(sweep_ctx *c);
-/* One speed, started from the state left by the previous call.  0, or
- * nonzero (static or integrator failure) with the reason in err. */
+/* One speed, started from the state left by the previous call.  0, 1
+ * (static or integrator failure) with the reason in err, or 2 when
+ * o->interrupted stopped it (pt is then not a result). */
 int sweep_speed(sweep_ctx *c, double W, int direction, sweep_point *pt, char *err, size_t errlen);
 /* The stability context (static state at the last W). */
 stability_ctx *sweep_stability(sweep_ctx *c);
+/* The state y = [q; v] (n) where the last sweep_speed stopped. */
+const double *sweep_last_state(const sweep_ctx *c);
+
+/* The amplitude measures of a sampled l/4 orbit (n samples of the y and z
+ * displacements from the static equilibrium): half the largest distance
+ * between two samples (the orbit's diameter, on at most ~600 of them), and
+ * half the peak-to-peak of y and of z.  The one definition behind
+ * amplitude_quarter, _y, _z of `gallop sweep` and `gallop orbit`. */
+void sweep_orbit_size(const double *y, const double *z, long n, double *amp, double *amp_y,
+                      double *amp_z);
 
 #endif

@@ -27,8 +27,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../analysis/dynamics.h"
-#include "../analysis/stability.h"
+#include "analysis/dynamics.h"
+#include "analysis/stability.h"
 #include "cli.h"
 
 #define MAX_TOLS 16
@@ -104,7 +104,10 @@ static int write_figure(const char *csv)
           "plot for [I in 'ida cvode arkode'] '%s' using "
           "(strcol(1) eq I && strcol(4) eq 'yes' ? $13 : 1/0):6 with linespoints lw 2 title I\n",
           gp, svg, csv);
-  fclose(g);
+  if (ferror(g) | fclose(g)) {
+    fprintf(stderr, "gallop compare: writing %s failed\n", gp);
+    return 1;
+  }
   char cmd[2200];
   snprintf(cmd, sizeof cmd, "gnuplot '%s' 2>/dev/null", gp);
   const int rc = system(cmd);
@@ -122,7 +125,7 @@ int cmd_compare(int argc, char **argv)
   for (int i = 2; i < argc; i++) {
     const char *val = i + 1 < argc ? argv[i + 1] : NULL;
     if (!strcmp(argv[i], "--out") && val) { out = val; i++; }
-    else if (!strcmp(argv[i], "--wind")) { W = cli_double("--wind", val); i++; }
+    else if (!strcmp(argv[i], "--wind")) { W = cli_wind("--wind", val); i++; }
     else if (!strcmp(argv[i], "--duration")) { duration = cli_double("--duration", val); i++; }
     else if (!strcmp(argv[i], "--tolerances") && val) { tols_arg = val; i++; }
     else if (!strcmp(argv[i], "--integrators") && val) { integrators = val; i++; }
@@ -139,6 +142,11 @@ int cmd_compare(int argc, char **argv)
   if (!model_path || isnan(duration) || !(duration > 0.0) || !(output_step > 0.0) || !(atol_scale > 0.0) ||
       repeat < 1) {
     fputs(compare_usage, stderr);
+    return 2;
+  }
+  if (duration / output_step > DYN_MAX_ROWS) {
+    fprintf(stderr, "gallop compare: --duration / --output-step = %g rows, more than the %g allowed\n",
+            duration / output_step, (double)DYN_MAX_ROWS);
     return 2;
   }
   double tols[MAX_TOLS];
@@ -173,41 +181,14 @@ int cmd_compare(int argc, char **argv)
   if (!m) return 1;
   if (isnan(W)) W = m->wind_speed;
   if (isnan(J)) J = m->rotary_inertia;
-  char err[1024];
-  stability_ctx *c = stability_create(m, err, sizeof err);
-  if (!c) { fprintf(stderr, "gallop compare: %s\n", err); model_free(m); return 1; }
   int status = 0;
-  double *dq = NULL, *qd = NULL;
   qhist ref = { 0 }, h = { 0 };
   FILE *f = NULL;
-  if (stability_move_to(c, W)) {
-    fprintf(stderr, "gallop compare: static equilibrium at W = %g m/s: %s\n", W, c->err);
-    status = 1;
-    goto done;
-  }
+  cli_start start;
+  if ((status = cli_start_run("compare", m, W, mode_name, sizeof mode_name, amp, &start))) goto done;
+  stability_ctx *c = start.c;
   gallop_system *s = c->s;
-  dq = calloc((size_t)s->nq, sizeof *dq);
-  qd = calloc((size_t)s->nq, sizeof *qd);
-  if (!dq || !qd) { status = 1; goto done; }
-  if (amp != 0.0) {
-    modes_result mr;
-    if (modes_compute(c->d, c->q, W, 0, &mr, err, sizeof err)) {
-      fprintf(stderr, "gallop compare: modes at W = %g m/s: %s\n", W, err);
-      status = 1;
-      goto done;
-    }
-    char why[512];
-    const int k = modes_start_mode(&mr, mode_name, why, sizeof why);
-    if (k < 0) {
-      fprintf(stderr, "gallop compare: at W = %g m/s: %s\n", W, why);
-      modes_result_free(&mr);
-      status = 2;
-      goto done;
-    }
-    snprintf(mode_name, sizeof mode_name, "%s", mr.modes[k].name);
-    modes_initial_motion(&mr, k, amp, dq, qd);
-    modes_result_free(&mr);
-  }
+  const double *dq = start.dq, *qd = start.qd;
   dyn_stations_init(&ref.st, s, c->q);
   h.st = ref.st;
 
@@ -268,7 +249,7 @@ int cmd_compare(int argc, char **argv)
       fprintf(f, "%s,%.3g,%.3g,%s,%.6e,%.6e,%ld,%ld,%ld,%ld,%ld,%ld,%.6f\n", Ts[a]->name, o.rtol, o.atol,
               rc ? "no" : "yes", eend, emax, res.stats.steps, res.stats.rhs_evals, res.stats.jac_evals,
               res.stats.newton_iters, res.stats.nonlin_conv_fails, res.stats.err_test_fails, res.stats.wall_time);
-      fflush(f);
+      if (cli_flush(f)) { status = 1; goto done; }
       printf("%s_rtol_%.0e = err_end %.3e m, err_max %.3e m, steps %ld, evaluations %ld, jacobians %ld, "
              "newton %ld, nonlinear_fails %ld, error_test_fails %ld, wall %.3f s%s\n",
              Ts[a]->name, o.rtol, eend, emax, res.stats.steps, res.stats.rhs_evals, res.stats.jac_evals,
@@ -277,17 +258,15 @@ int cmd_compare(int argc, char **argv)
       fflush(stdout);
     }
   }
-  if (fclose(f)) status = 1;
+  if (cli_close(f)) status = 1;
   f = NULL;
   if (!status) write_figure(out);
 
 done:
-  if (f) fclose(f);
+  cli_close(f);
   free(ref.h);
   free(h.h);
-  free(dq);
-  free(qd);
-  stability_free(c);
+  cli_start_free(&start);
   model_free(m);
   return status;
 }

@@ -15,8 +15,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../analysis/stability.h"
-#include "../model/irvine.h"
+#include "analysis/stability.h"
+#include "model/cable_theory.h"
 #include "cli.h"
 #include "out_modes.h"
 
@@ -49,8 +49,8 @@ int cmd_modes(int argc, char **argv)
   modes_method method = MODES_AUTO;
   for (int i = 2; i < argc; i++) {
     if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
-    else if (!strcmp(argv[i], "--wind")) { W = cli_double("--wind", i + 1 < argc ? argv[i + 1] : NULL); i++; }
-    else if (!strcmp(argv[i], "--count")) { count = cli_int("--count", i + 1 < argc ? argv[i + 1] : NULL); i++; }
+    else if (!strcmp(argv[i], "--wind")) { W = cli_wind("--wind", i + 1 < argc ? argv[i + 1] : NULL); i++; }
+    else if (!strcmp(argv[i], "--count")) { count = cli_int_in("--count", i + 1 < argc ? argv[i + 1] : NULL, 1, 100000); i++; }
     else if (!strcmp(argv[i], "--undamped")) undamped = 1;
     else if (!strcmp(argv[i], "--shapes") && i + 1 < argc) shapes = argv[++i];
     else if (!strcmp(argv[i], "--modes") && i + 1 < argc) names = argv[++i];
@@ -117,7 +117,7 @@ int cmd_modes(int argc, char **argv)
       if (!isnan(ir)) printf(", Irvine %.6f Hz, %+.3f %%", ir, 100.0 * (md->freq_hz / ir - 1.0));
       printf(")\n");
     }
-    if (f && fclose(f)) status = 1;
+    if (cli_close(f)) status = 1;
     if (shapes || vtk) {
       int *which = malloc((size_t)(mr.nmodes > 0 ? mr.nmodes : 1) * sizeof *which);
       const int nw = which ? out_modes_select(&mr, names, count, which) : -1;

@@ -9,7 +9,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "../core/so3.h"
+#include "core/so3.h"
 
 static char *dup_str(const char *s)
 {

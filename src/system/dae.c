@@ -9,6 +9,7 @@
  */
 #include "dae.h"
 
+#include <klu.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -60,7 +61,23 @@ void dae_free(gallop_dae *d)
   if (!d) return;
   free(d->colptr); free(d->rowind); free(d->tmass); free(d->qd); free(d->r); free(d->K); free(d->C);
   free(d->B);
+  if (d->klu_sym) {
+    klu_common c;
+    klu_defaults(&c);
+    klu_symbolic *sym = d->klu_sym;
+    klu_free_symbolic(&sym, &c);
+  }
   free(d);
+}
+
+/* qd of the system from the DAE state: v on the translations, theta' on
+ * the rotations. */
+static void fill_qd(gallop_dae *d, const double *y, const double *yp)
+{
+  const gallop_system *s = d->sys;
+  const int nq = s->nq;
+  for (int i = 0; i < nq; i++) d->qd[i] = s->is_trans[i] ? 0.0 : (yp ? yp[i] : 0.0);
+  for (int k = 0; k < s->nt; k++) d->qd[s->tdof[k]] = y[nq + k];
 }
 
 int dae_jacobians(gallop_dae *d, const double *y, const double *yp, double W,
@@ -68,8 +85,7 @@ int dae_jacobians(gallop_dae *d, const double *y, const double *yp, double W,
 {
   gallop_system *s = d->sys;
   const int nq = s->nq;
-  for (int i = 0; i < nq; i++) d->qd[i] = s->is_trans[i] ? 0.0 : (yp ? yp[i] : 0.0);
-  for (int k = 0; k < s->nt; k++) d->qd[s->tdof[k]] = y[nq + k];
+  fill_qd(d, y, yp);
   const gallop_params p = { W, 1.0 };
   const int rc = system_forces(s, y, d->qd, p, d->r, (A || B) ? d->K : NULL, (A || B) ? d->C : NULL, NULL);
   if (rc) return rc;
@@ -108,6 +124,17 @@ int dae_jacobians(gallop_dae *d, const double *y, const double *yp, double W,
     }
   }
   return 0;
+}
+
+int dae_dW(gallop_dae *d, const double *y, const double *yp, double W, double *rW)
+{
+  gallop_system *s = d->sys;
+  const int nq = s->nq;
+  fill_qd(d, y, yp);
+  const gallop_params p = { W, 1.0 };
+  const int rc = system_forces(s, y, d->qd, p, d->r, NULL, NULL, rW);
+  if (!rc) memset(rW + nq, 0, (size_t)s->nt * sizeof *rW);
+  return rc;
 }
 
 int dae_residual(gallop_dae *d, const double *y, const double *yp, double W, double *r)

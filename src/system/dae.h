@@ -29,6 +29,10 @@ typedef struct {
   /* scratch of the system's size */
   double *qd, *r, *K, *C;
   double *B;                /* nnz, dae_jacobian's scratch (allocated on first use) */
+  void *klu_sym;            /* klu_symbolic * of the pattern, made by the first
+                               shift-invert eigensolve (modes_arpack.c) and kept:
+                               the pattern is fixed, only the values change;
+                               freed by dae_free */
 } gallop_dae;
 
 gallop_dae *dae_create(gallop_system *s);
@@ -41,6 +45,9 @@ int dae_residual(gallop_dae *d, const double *y, const double *yp, double W, dou
  * not NULL. */
 int dae_jacobians(gallop_dae *d, const double *y, const double *yp, double W,
                   double *r, double *A, double *B);
+
+/* dR/dW (n) at (y, yp): dF/dW on the force rows, 0 on the kinematic ones. */
+int dae_dW(gallop_dae *d, const double *y, const double *yp, double W, double *rW);
 
 /* J = dR/dy + cj dR/dyp (nnz values). */
 int dae_jacobian(gallop_dae *d, const double *y, const double *yp, double W, double cj, double *J);
