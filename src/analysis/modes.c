@@ -15,6 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../core/cmplx.h"
 #include "core/so3.h"
 #include "modes_arpack.h"
 
@@ -158,19 +159,27 @@ static void classify(const gallop_system *s, const double complex *phi,
 }
 
 /* Scale a shape so that its largest translation (else its largest
- * component) becomes 1. */
+ * component) becomes 1 (modes.h, "Normalization").  Components within a
+ * relative MODES_NORM_TIE of the largest modulus count as equal and the
+ * first of them (lowest DOF index) is taken: a symmetric or antisymmetric
+ * mode has two mirrored components of equal modulus, and which of them
+ * rounding makes the larger depends on the LAPACK build; picking by index
+ * makes the sign of the shape the same with any of them. */
 static void normalize_shape(const gallop_system *s, double complex *phi)
 {
   int imax = -1;
-  double vmax = 0.0;
-  for (int pass = 0; pass < 2 && imax < 0; pass++)
-    for (int i = 0; i < s->nq; i++) {
-      if (pass == 0 && !s->is_trans[i]) continue;
-      const double a = cabs(phi[i]);
-      if (a > vmax) { vmax = a; imax = i; }
-    }
-  const double complex scale = imax >= 0 && vmax > 0 ? 1.0 / phi[imax] : 1.0;
+  for (int pass = 0; pass < 2 && imax < 0; pass++) {
+    double vmax = 0.0;
+    for (int i = 0; i < s->nq; i++)
+      if (pass == 1 || s->is_trans[i]) vmax = fmax(vmax, cabs(phi[i]));
+    if (!(vmax > 0)) continue;
+    for (int i = 0; i < s->nq && imax < 0; i++)
+      if ((pass == 1 || s->is_trans[i]) && cabs(phi[i]) >= (1.0 - MODES_NORM_TIE) * vmax) imax = i;
+  }
+  if (imax < 0) return;                    /* a zero (or non-finite) shape */
+  const double complex scale = 1.0 / phi[imax];
   for (int i = 0; i < s->nq; i++) phi[i] *= scale;
+  phi[imax] = 1.0;                         /* exactly, not 1 + rounding */
 }
 
 /* Keep shape k; `number` holds its slot until the modes are sorted. */
@@ -200,6 +209,19 @@ void modes_classifier_free(modes_classifier *k)
   k->mirror = NULL;
 }
 
+/* A Rayleigh relaxation of the massless rotations (modes.h): oscillatory
+ * only by a small imaginary part, with zeta > MODES_RELAX_ZETA and sigma
+ * within MODES_RELAX_WINDOW of -1/b.  A physical mode under C = a M + b K0
+ * has sigma = -(a + b w0^2)/2 and zeta = a/(2 w0) + b w0/2, so zeta > 0.99
+ * needs w0 > 1.98/b and then sigma < -1.96/b: no physical mode passes
+ * both tests (aerodynamic damping is negligible at w0 ~ 1/b). */
+static int relaxation_mode(const gallop_system *s, const gallop_mode *md)
+{
+  const double b = s->ray_b;
+  return md->oscillatory && !(s->model->rotary_inertia > 0) && b > 0 && md->zeta > MODES_RELAX_ZETA &&
+         fabs(md->sigma * b + 1.0) < MODES_RELAX_WINDOW;
+}
+
 void modes_classify(const modes_classifier *k, const double *re, const double *im, gallop_mode *md)
 {
   const int nq = k->s->nq;
@@ -212,6 +234,10 @@ void modes_classify(const modes_classifier *k, const double *re, const double *i
   for (int i = 0; i < nq; i++) phi[i] = CMPLX(re[i], im ? im[i] : 0.0);
   classify(k->s, phi, k->c, k->n, k->o, k->mirror, md);
   free(phi);
+  if (!md->spurious && relaxation_mode(k->s, md)) {
+    strcpy(md->family, "relaxation");
+    md->spurious = 1;
+  }
 }
 
 void modes_normalize_shape(const gallop_system *s, double *re, double *im)
