@@ -13,8 +13,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 GALLOP=${GALLOP:-build/gallop}
-out=results
-tmp=results/tmp/gif
+out=${1:-${PAPER_OUT:-out/paper}}   # paper.sh passes its output directory
+tmp=$out/tmp/gif
 mkdir -p "$out" "$tmp"
 T=1000 WINDOW=4.4 X=66.75   # s, s (two periods of 2.2 s), m (l/4)
 
@@ -35,5 +35,5 @@ awk -F, 'FNR > 1 { print $2 + $5, $4 + $7 }' "$tmp/static.csv" > "$tmp/static.da
 awk -F, -v t0="$t0" -v tw="$twist0" -v ice="$ice" 'NR > 1 && $1 + 0 >= t0 - 1e-9 { print $1, $2, $3, ice + tw + $4 }' \
   "$tmp/stations.csv" > "$tmp/section.dat"
 frames=$(wc -l < "$tmp/section.dat")
-gnuplot -e "frames=$frames; dir='$tmp'; xs=$X" scripts/gif_s1.gp
+gnuplot -e "frames=$frames; dir='$tmp'; xs=$X; out='$out'" scripts/gif_s1.gp
 [ -n "${KEEP_TMP:-}" ] || rm -rf "$tmp"

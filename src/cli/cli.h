@@ -11,23 +11,28 @@
 #include "analysis/modes.h"
 #include "analysis/stability.h"
 #include "model/model.h"
+#include "cli_opts.h"
+#include "progress.h"
 
-int cmd_check(int argc, char **argv);
-int cmd_static(int argc, char **argv);
-int cmd_modes(int argc, char **argv);
-int cmd_stability(int argc, char **argv);
-int cmd_onset(int argc, char **argv);
-int cmd_run(int argc, char **argv);
-int cmd_compare(int argc, char **argv);
-int cmd_sweep(int argc, char **argv);
-int cmd_study(int argc, char **argv);
-int cmd_orbit(int argc, char **argv);
-int cmd_branch(int argc, char **argv);
+/* The commands (each defined at the end of its cmd_NAME.c, listed in
+ * cli_commands.c; cli_opts.h says how to add one). */
+extern const cli_command cli_cmd_check, cli_cmd_static, cli_cmd_modes, cli_cmd_stability, cli_cmd_onset,
+  cli_cmd_run, cli_cmd_compare, cli_cmd_sweep, cli_cmd_study, cli_cmd_orbit, cli_cmd_branch;
+int cmd_study(int argc, char **argv);   /* parses its own options (cmd_study.c) */
 
-/* Remove every `--set KEY=VALUE` (and `--set=KEY=VALUE`) from argv, keeping
- * them for cli_read_model, so that every command takes them.  0, or 2 after
- * a usage message. */
-int cli_take_sets(int *argc, char **argv);
+/* Keep one `--set KEY=VALUE` override (the parser calls it, in argv order)
+ * for cli_read_model.  0, or 2 after a usage message. */
+int cli_add_set(const char *kv);
+
+/* Make sure path can be written before anything is computed: create its
+ * missing directories; 0, or 1 after a message naming the path (and cmd). */
+int cli_output_check(const char *cmd, const char *path);
+/* The same for a directory the command writes into (created if missing). */
+int cli_output_dir_check(const char *cmd, const char *dir);
+
+/* The version block of --version and of every .meta file: `name = value`
+ * lines for gallop (version, git commit) and the libraries in use. */
+void cli_versions(FILE *f);
 
 /* Whether this invocation had --set overrides. */
 int cli_has_sets(void);
@@ -48,6 +53,17 @@ void cli_write_overrides(FILE *g);
 int cli_flush(FILE *f);
 int cli_close(FILE *f);
 int cli_stdout_finish(void);
+
+/* 0 if value is set, else 2 after "gallop CMD: OPT is required (usage...)". */
+int cli_require(const cli_command *c, const char *opt, const void *value);
+
+/* The wind speeds A, A + S, ..., B of a --wind-range A:B[:S] that a sweep
+ * needs (given, 0 <= A <= B, S > 0; S defaults to default_step); 0, or 2
+ * after a message. */
+int cli_sweep_range(const cli_command *c, const cli_range *r, double default_step, double *A, double *B, double *S);
+
+/* Append `key = value` to path's .meta file (e.g. the units of the columns). */
+void cli_meta_add(const char *path, const char *key, const char *value);
 
 /* cli_output.c: SIGINT and SIGTERM set a flag (a second one kills) that the
  * row-by-row commands poll between rows: cli_interrupted is 0 or the
@@ -103,7 +119,8 @@ int cli_start_run(const char *cmd, gallop_model *m, double W, char *mode_name, s
                   cli_start *st);
 void cli_start_free(cli_start *st);
 
-/* Whether progress lines should be drawn (stderr is a terminal). */
+/* Whether progress lines should be drawn (stderr is a terminal); progress.h
+ * draws them. */
 int cli_progress_enabled(void);
 
 #endif

@@ -17,57 +17,57 @@
  *   --multipliers FILE  index,re,im,modulus (largest modulus first).
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "../analysis/floquet.h"
-#include "../analysis/onset.h"
-#include "../analysis/orbit_shoot.h"
+#include "analysis/floquet.h"
+#include "analysis/onset.h"
+#include "analysis/orbit_shoot.h"
 #include "cli.h"
 
-static const char orbit_usage[] =
-  "usage: gallop orbit MODEL --wind W [--perturb MODE:AMP] [--period-guess T]\n"
-  "                    [--out FILE] [--multipliers FILE] [--rtol R] [--atol A]\n"
-  "                    [--ftol F] [--max-iters N] [--samples N] [--t-max T]\n"
-  "                    [--sens-errcon] [--ice-angle DEG]\n";
-
 typedef struct {
-  const char *model, *out, *mult, *perturb;
-  double W, period_guess, ice_angle;
+  const char *out, *mult, *perturb;
+  double W, period_guess;
+  int sens_errcon;
   orbit_options o;
 } orbit_args;
 
-/* 0, or 2 after a usage message. */
-static int orbit_parse(int argc, char **argv, orbit_args *a)
+static const cli_option orbit_opts[] = {
+  { "--wind", "W", CLI_DOUBLE, offsetof(orbit_args, W), CLI_WIND, "wind speed, m/s (required)" },
+  { "--perturb", "MODE:AMP", CLI_STRING, offsetof(orbit_args, perturb), 0,
+    "start from the equilibrium plus a mode (least: the least stable), m, with its\n"
+    "period, instead of an IDA run settled by the sweep's cycle detector" },
+  { "--period-guess", "T", CLI_DOUBLE, offsetof(orbit_args, period_guess), CLI_POSITIVE,
+    "period of the start, s (default: from the start)" },
+  { "--out", "FILE", CLI_STRING, offsetof(orbit_args, out), CLI_OUTPUT,
+    "one period, run's columns t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg" },
+  { "--multipliers", "FILE", CLI_STRING, offsetof(orbit_args, mult), CLI_OUTPUT,
+    "the Floquet multipliers index,re,im,modulus (largest modulus first)" },
+  { "--rtol", "R", CLI_DOUBLE, offsetof(orbit_args, o.rtol), CLI_POSITIVE, "IDAS relative tolerance" },
+  { "--atol", "A", CLI_DOUBLE, offsetof(orbit_args, o.atol), CLI_POSITIVE, "IDAS absolute tolerance" },
+  { "--ftol", "F", CLI_DOUBLE, offsetof(orbit_args, o.ftol), CLI_POSITIVE, "Newton tolerance on the shooting residual" },
+  { "--max-iters", "N", CLI_INT, offsetof(orbit_args, o.max_iters), 0, "Newton iterations allowed (>= 1)" },
+  { "--samples", "N", CLI_INT, offsetof(orbit_args, o.samples), 0, "samples of the period for the measures (>= 8)" },
+  { "--t-max", "T", CLI_DOUBLE, offsetof(orbit_args, o.t_max), CLI_POSITIVE, "time limit of the settling run, s" },
+  { "--sens-errcon", NULL, CLI_FLAG, offsetof(orbit_args, sens_errcon), 0,
+    "include the sensitivities in IDAS' error test (docs/orbits.md)" },
+  CLI_END
+};
+
+/* 0, or 2 after a usage message; -1 after --help. */
+static int orbit_parse(int argc, char **argv, orbit_args *a, const char **model)
 {
   memset(a, 0, sizeof *a);
-  a->W = a->period_guess = a->ice_angle = NAN;
+  a->W = a->period_guess = NAN;
   orbit_options_default(&a->o);
-  for (int i = 2; i < argc; i++) {
-    const char *val = i + 1 < argc ? argv[i + 1] : NULL;
-    if (!strcmp(argv[i], "--out") && val) { a->out = val; i++; }
-    else if (!strcmp(argv[i], "--multipliers") && val) { a->mult = val; i++; }
-    else if (!strcmp(argv[i], "--perturb") && val) { a->perturb = val; i++; }
-    else if (!strcmp(argv[i], "--wind")) { a->W = cli_double("--wind", val); i++; }
-    else if (!strcmp(argv[i], "--period-guess")) { a->period_guess = cli_double("--period-guess", val); i++; }
-    else if (!strcmp(argv[i], "--rtol")) { a->o.rtol = cli_double("--rtol", val); i++; }
-    else if (!strcmp(argv[i], "--atol")) { a->o.atol = cli_double("--atol", val); i++; }
-    else if (!strcmp(argv[i], "--ftol")) { a->o.ftol = cli_double("--ftol", val); i++; }
-    else if (!strcmp(argv[i], "--max-iters")) { a->o.max_iters = cli_int("--max-iters", val); i++; }
-    else if (!strcmp(argv[i], "--samples")) { a->o.samples = cli_int("--samples", val); i++; }
-    else if (!strcmp(argv[i], "--t-max")) { a->o.t_max = cli_double("--t-max", val); i++; }
-    else if (!strcmp(argv[i], "--sens-errcon")) a->o.sens_errcon = 1;
-    else if (!strcmp(argv[i], "--ice-angle")) { a->ice_angle = cli_double("--ice-angle", val); i++; }
-    else if (argv[i][0] == '-') { fprintf(stderr, "gallop orbit: unknown option '%s'\n%s", argv[i], orbit_usage); return 2; }
-    else if (!a->model) a->model = argv[i];
-    else { fprintf(stderr, "gallop orbit: unexpected argument '%s'\n", argv[i]); return 2; }
-  }
-  if (!a->model || isnan(a->W)) { fputs(orbit_usage, stderr); return 2; }
-  if (!(a->W >= 0.0) || !(a->o.rtol > 0) || !(a->o.atol > 0) || !(a->o.ftol > 0) || a->o.max_iters < 1 ||
-      a->o.samples < 8 || !(a->o.t_max > 0) || (!isnan(a->period_guess) && !(a->period_guess > 0))) {
-    fprintf(stderr, "gallop orbit: --wind must be >= 0; --rtol, --atol, --ftol, --max-iters, --t-max, "
-                    "--period-guess > 0; --samples >= 8\n");
+  const int rc = cli_parse(&cli_cmd_orbit, argc, argv, a, model);
+  if (rc) return rc;
+  if (a->sens_errcon) a->o.sens_errcon = 1;
+  if (cli_require(&cli_cmd_orbit, "--wind", isnan(a->W) ? NULL : &a->W)) return 2;
+  if (a->o.max_iters < 1 || a->o.samples < 8) {
+    fprintf(stderr, "gallop orbit: --max-iters must be >= 1 and --samples >= 8\n");
     return 2;
   }
   return 0;
@@ -82,11 +82,12 @@ static int write_row(void *ctx, double t, const double h[5])
   return 0;
 }
 
-int cmd_orbit(int argc, char **argv)
+static int cmd_orbit(int argc, char **argv)
 {
   orbit_args a;
-  int status = orbit_parse(argc, argv, &a);
-  if (status) return status;
+  const char *model_path;
+  int status = orbit_parse(argc, argv, &a, &model_path);
+  if (status) return status < 0 ? 0 : status;
   char mode[64] = "";
   double amp = 0.0;
   if (a.perturb) {
@@ -94,9 +95,8 @@ int cmd_orbit(int argc, char **argv)
     if (!(amp > 0.0)) { fprintf(stderr, "gallop orbit: --perturb amplitude must be > 0\n"); return 2; }
     if (!strcmp(mode, "least")) mode[0] = '\0';
   }
-  gallop_model *m = cli_read_model(a.model);
+  gallop_model *m = cli_read_model(model_path);
   if (!m) return 1;
-  if (!isnan(a.ice_angle)) onset_set_ice_angle(m, a.ice_angle);
   char err[1024];
   orbit_ctx *c = orbit_create(m, &a.o, err, sizeof err);
   if (!c) { fprintf(stderr, "gallop orbit: %s\n", err); model_free(m); return 1; }
@@ -110,7 +110,6 @@ int cmd_orbit(int argc, char **argv)
   status = 1;
   if (!x) goto done;
   printf("model = %s\n", m->path);
-  if (!isnan(a.ice_angle)) printf("ice_angle = %.6g deg\n", a.ice_angle);
   printf("wind_speed = %.6g m/s\n", a.W);
   printf("unknowns = %d (differential state on the section) + period\n", c->nd);
   printf("integrator = IDAS, rtol %.3g, atol %.3g, staggered sensitivities%s\n", a.o.rtol, a.o.atol,
@@ -195,3 +194,14 @@ done:
   model_free(m);
   return status;
 }
+
+const cli_command cli_cmd_orbit = {
+  "orbit", "MODEL --wind W [options]",
+  "one periodic galloping orbit by shooting, and its Floquet multipliers",
+  "Single shooting on the DAE: the differential state on a section and the period,\n"
+  "Newton with KINSOL, the monodromy from IDAS forward sensitivities, the Floquet\n"
+  "multipliers by LAPACK dgeev (docs/orbits.md). Summary: period, amplitude_quarter\n"
+  "(_y, _z), amplitude_mid, max_tension, min_tension, stable, max_multiplier,\n"
+  "trivial_multiplier, newton_iterations, residual and the time split.\n",
+  orbit_opts, cmd_orbit
+};

@@ -25,6 +25,7 @@
  * for the DAE, a Newton solve of the rotational rows for the ODE).
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -35,12 +36,43 @@
 #include "out_run.h"
 #include "out_stations.h"
 
-static const char run_usage[] =
-  "usage: gallop run MODEL --wind W --duration T [--integrator ida|cvode|arkode]\n"
-  "                  [--rtol R] [--atol A] [--output-step DT] [--perturb MODE:AMP]\n"
-  "                  [--rotary-inertia J] [--max-step H] [--max-steps N] [--max-order K]\n"
-  "                  [--stations X1,X2,...] [--forces FILE] [--fields FILE]\n"
-  "                  [--envelope FILE [--settle T]] [--vtk DIR] --out FILE\n";
+typedef struct {
+  const char *out, *integrator, *perturb, *stations;
+  double W, J, duration, rtol, atol, output_step, max_step;
+  int max_steps, max_order;
+  out_run_paths xp;
+} run_args;
+
+static const cli_option run_opts[] = {
+  { "--wind", "W", CLI_DOUBLE, offsetof(run_args, W), CLI_WIND, "wind speed, m/s (default: the model's wind.speed)" },
+  { "--duration", "T", CLI_DOUBLE, offsetof(run_args, duration), CLI_POSITIVE, "simulated time, s (required)" },
+  { "--out", "FILE", CLI_STRING, offsetof(run_args, out), CLI_OUTPUT,
+    "CSV t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg (required)" },
+  { "--integrator", "NAME", CLI_STRING, offsetof(run_args, integrator), 0,
+    "ida (default; DAE or ODE), cvode, arkode (ODE only: need rotary inertia)" },
+  { "--rtol", "R", CLI_DOUBLE, offsetof(run_args, rtol), 0, "relative tolerance (default 1e-6)" },
+  { "--atol", "A", CLI_DOUBLE, offsetof(run_args, atol), 0, "absolute tolerance, every component (default 1e-8)" },
+  { "--output-step", "DT", CLI_DOUBLE, offsetof(run_args, output_step), CLI_POSITIVE, "s between rows (default 0.05)" },
+  { "--perturb", "MODE:AMP", CLI_STRING, offsetof(run_args, perturb), 0,
+    "start displaced along a mode, AMP m at its largest translation\n(default: the least stable mode, 0.01)" },
+  { "--rotary-inertia", "J", CLI_DOUBLE, offsetof(run_args, J), 0,
+    "kg m^2/m, overrides section.rotary_inertia (J > 0: the ODE form)" },
+  { "--max-step", "H", CLI_DOUBLE, offsetof(run_args, max_step), 0, "largest internal step, s (default no limit)" },
+  { "--max-steps", "N", CLI_INT, offsetof(run_args, max_steps), 0,
+    "internal steps allowed per output step (default 100000)" },
+  { "--max-order", "K", CLI_INT, offsetof(run_args, max_order), 0, "BDF order limit of ida and cvode (default 5)" },
+  { "--stations", "X1,X2,...", CLI_STRING, offsetof(run_args, stations), 0,
+    "the CSV at these points, m along the span, instead of l/4, l/2:\nt,y_X,z_X,twist_X_deg,..." },
+  { "--forces", "FILE", CLI_STRING, offsetof(run_args, xp.forces), CLI_OUTPUT,
+    "t,axial_E...,supportK_fx..._mz: element axial forces and support\nreactions (global axes) at every row" },
+  { "--fields", "FILE", CLI_STRING, offsetof(run_args, xp.fields), CLI_OUTPUT,
+    "t,ux_N,uy_N,uz_N,rx_N,ry_N,rz_N for every node N" },
+  { "--envelope", "FILE", CLI_STRING, offsetof(run_args, xp.envelope), CLI_OUTPUT,
+    "per node over t >= settle: peak-to-peak y, z and the best-fit ellipse\nof the y-z orbit" },
+  { "--settle", "T", CLI_DOUBLE, offsetof(run_args, xp.settle), 0, "start of the envelope's window, s (default T/2)" },
+  { "--vtk", "DIR", CLI_STRING, offsetof(run_args, xp.vtk), CLI_OUTDIR, "ParaView series DIR/run.pvd, one frame per row" },
+  CLI_END
+};
 
 typedef struct {
   FILE *f;
@@ -48,8 +80,8 @@ typedef struct {
   const station_set *chosen;  /* --stations, or NULL: st */
   out_run *extra;             /* forces, fields, envelope, VTK, peaks */
   double maxabs[5];
-  double duration, t_wall0, t_last_progress;
-  int progress, drawn;
+  double duration;
+  progress pr;
   int write_failed;     /* the CSV could not be written: the run stops */
   double t_last;        /* time of the last row written                */
 } run_output;
@@ -68,52 +100,32 @@ static int run_row(void *ctx, double t, const double *y)
   ro->t_last = t;
   out_run_row(ro->extra, t, y);
   for (int k = 0; k < 5; k++) ro->maxabs[k] = fmax(ro->maxabs[k], fabs(h[k]));
-  if (ro->progress) {
-    const double now = dyn_clock();
-    if (now - ro->t_wall0 > 2.0 && now - ro->t_last_progress > 0.5) {
-      fprintf(stderr, "\rgallop run: t = %.2f of %.2f s (%3.0f %%), %.1f s elapsed", t, ro->duration,
-              100.0 * t / ro->duration, now - ro->t_wall0);
-      ro->t_last_progress = now;
-      ro->drawn = 1;
-    }
-  }
+  progress_update(&ro->pr, t, "t = %.2f of %.2f s", t, ro->duration);
   /* a signal: this row is written and flushed, the run stops here */
   return cli_interrupted() ? 1 : 0;
 }
 
-int cmd_run(int argc, char **argv)
+static int cmd_run(int argc, char **argv)
 {
-  const char *model_path = NULL, *out = NULL, *integrator = "ida", *perturb = NULL, *stations = NULL;
-  out_run_paths xp = { NULL, NULL, NULL, NULL, NAN };
-  double W = NAN, J = NAN;
   dyn_options o;
   dyn_options_default(&o);
-  o.duration = NAN;
-  for (int i = 2; i < argc; i++) {
-    const char *val = i + 1 < argc ? argv[i + 1] : NULL;
-    if (!strcmp(argv[i], "--out") && val) { out = val; i++; }
-    else if (!strcmp(argv[i], "--wind")) { W = cli_wind("--wind", val); i++; }
-    else if (!strcmp(argv[i], "--duration")) { o.duration = cli_double("--duration", val); i++; }
-    else if (!strcmp(argv[i], "--integrator") && val) { integrator = val; i++; }
-    else if (!strcmp(argv[i], "--rtol")) { o.rtol = cli_double("--rtol", val); i++; }
-    else if (!strcmp(argv[i], "--atol")) { o.atol = cli_double("--atol", val); i++; }
-    else if (!strcmp(argv[i], "--output-step")) { o.output_step = cli_double("--output-step", val); i++; }
-    else if (!strcmp(argv[i], "--max-step")) { o.max_step = cli_double("--max-step", val); i++; }
-    else if (!strcmp(argv[i], "--max-steps")) { o.max_steps = cli_int("--max-steps", val); i++; }
-    else if (!strcmp(argv[i], "--max-order")) { o.max_order = cli_int("--max-order", val); i++; }
-    else if (!strcmp(argv[i], "--rotary-inertia")) { J = cli_double("--rotary-inertia", val); i++; }
-    else if (!strcmp(argv[i], "--perturb") && val) { perturb = val; i++; }
-    else if (!strcmp(argv[i], "--stations") && val) { stations = val; i++; }
-    else if (!strcmp(argv[i], "--forces") && val) { xp.forces = val; i++; }
-    else if (!strcmp(argv[i], "--fields") && val) { xp.fields = val; i++; }
-    else if (!strcmp(argv[i], "--envelope") && val) { xp.envelope = val; i++; }
-    else if (!strcmp(argv[i], "--settle")) { xp.settle = cli_double("--settle", val); i++; }
-    else if (!strcmp(argv[i], "--vtk") && val) { xp.vtk = val; i++; }
-    else if (argv[i][0] == '-') { fprintf(stderr, "gallop run: unknown option '%s'\n%s", argv[i], run_usage); return 2; }
-    else if (!model_path) model_path = argv[i];
-    else { fprintf(stderr, "gallop run: unexpected argument '%s'\n", argv[i]); return 2; }
-  }
-  if (!model_path || !out || isnan(o.duration)) { fputs(run_usage, stderr); return 2; }
+  run_args a = { NULL, "ida", NULL, NULL, NAN, NAN, NAN, o.rtol, o.atol, o.output_step, o.max_step,
+                 (int)o.max_steps, o.max_order, { NULL, NULL, NULL, NULL, NAN } };
+  const char *model_path;
+  CLI_PARSE(&cli_cmd_run, argc, argv, &a, &model_path);
+  const char *out = a.out, *integrator = a.integrator, *perturb = a.perturb, *stations = a.stations;
+  out_run_paths xp = a.xp;
+  double W = a.W, J = a.J;
+  o.duration = a.duration;
+  o.rtol = a.rtol;
+  o.atol = a.atol;
+  o.output_step = a.output_step;
+  o.max_step = a.max_step;
+  o.max_steps = a.max_steps;
+  o.max_order = a.max_order;
+  if (cli_require(&cli_cmd_run, "--duration", isnan(o.duration) ? NULL : &o.duration) ||
+      cli_require(&cli_cmd_run, "--out", out))
+    return 2;
   if (!(o.duration > 0.0) || !(o.output_step > 0.0) || !(o.rtol > 0.0) || !(o.atol > 0.0)) {
     fprintf(stderr, "gallop run: --duration, --output-step, --rtol and --atol must be > 0\n");
     return 2;
@@ -189,8 +201,6 @@ int cmd_run(int argc, char **argv)
   ro.extra = &extra;
   dyn_stations_init(&ro.st, s, c->q);
   ro.duration = o.duration;
-  ro.progress = cli_progress_enabled();
-  ro.t_wall0 = dyn_clock();
   if (stations)
     for (int k = 0; k < chosen.n; k++)
       printf("station_%g = node %d, static twist %.6f deg\n", chosen.xreq[k], chosen.node[k], chosen.twist0[k]);
@@ -205,8 +215,9 @@ int cmd_run(int argc, char **argv)
   fflush(stdout);
 
   dyn_result res;
+  progress_start(&ro.pr, "gallop run", o.duration);
   const int rc = dyn_run(T, &p, &o, run_row, &ro, &res);
-  if (ro.drawn) fputc('\n', stderr);
+  progress_end(&ro.pr);
   if (rc) {
     fprintf(stderr, "gallop run: %s\n", res.message);
     status = 1;
@@ -248,3 +259,11 @@ done:
   model_free(m);
   return status;
 }
+
+const cli_command cli_cmd_run = {
+  "run", "MODEL --wind W --duration T --out FILE [options]",
+  "time integration from the static equilibrium at W plus a mode-shaped perturbation",
+  "CSV: displacements (m) in the chord frame at l/4 and l/2 and the midspan twist\n"
+  "(deg), measured from the static equilibrium at W (docs/integrators.md).\n",
+  run_opts, cmd_run
+};

@@ -3,6 +3,7 @@
  * the nodal CSV, and the finite-difference check of the Jacobians.
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,11 +33,24 @@ static int write_nodes(const char *path, const gallop_system *s, const double *q
   return cli_close(f) != 0;
 }
 
+/* Relative wind speed the check state keeps at least (see perturbed_state). */
+#define JACOBIAN_CHECK_UREL 10.0
+
 /* A reproducible state near q: random translations (up to 0.1 % of the
  * element length: more would load the elements with axial forces whose
  * round-off hides the small aerodynamic terms), rotations (0.05 rad) and
- * velocities (0.5 m/s, 0.05 rad/s). */
-static void perturbed_state(const gallop_system *s, const double *q, double *qp, double *qd)
+ * velocities (0.5 m/s, 0.05 rad/s).
+ * Below a wind speed of JACOBIAN_CHECK_UREL (W = 0 above all) every node
+ * also moves against the wind at JACOBIAN_CHECK_UREL - W, so that the
+ * relative wind U = W e - v is as at JACOBIAN_CHECK_UREL: with U near 0 the
+ * forces q |U_n| U_n are only once differentiable (central differences
+ * across U_n = 0 are O(h), not O(h^2)), and they are so small against the
+ * round-off of the axial forces that no step resolves them (on S1 at
+ * W = 0: dF/dqdot 2.8e-5, dF/dW 7.5e-6 without the drift, 8.9e-8 and
+ * 4.1e-8 with it; the finer s1_64 and twist_mesh_64 need the full 10 m/s).
+ * F depends on W and v only through U, so this checks the same tangents
+ * (dF/dW = -dF/dv e). */
+static void perturbed_state(const gallop_system *s, const double *q, double W, double *qp, double *qd)
 {
   const double L = system_length_scale(s);
   unsigned long x = 12345;
@@ -49,13 +63,16 @@ static void perturbed_state(const gallop_system *s, const double *q, double *qp,
     qp[i] = q[i] + (t ? 0.002 * L : 0.1) * r1;
     qd[i] = t ? 1.0 * r2 : 0.1 * r2;
   }
+  const double drift = s->model->has_aero ? JACOBIAN_CHECK_UREL - fabs(W) : 0.0;
+  for (int g = 0; drift > 0 && g < 6 * s->nnodes; g++)
+    if (g % 6 < 3 && s->eq[g] >= 0) qd[s->eq[g]] -= drift * (W < 0 ? -1.0 : 1.0) * s->model->wind_dir[g % 6];
 }
 
 static int check_jacobian(gallop_system *s, const double *q, double W)
 {
   double *qp = malloc((size_t)s->nq * sizeof *qp), *qd = malloc((size_t)s->nq * sizeof *qd);
   if (!qp || !qd) { free(qp); free(qd); return 1; }
-  perturbed_state(s, q, qp, qd);
+  perturbed_state(s, q, W, qp, qd);
   jacobian_check_result res;
   gallop_params p = { W, 1.0 };
   const int rc = system_check_jacobian(s, qp, qd, p, 1e-6, &res);
@@ -68,6 +85,9 @@ static int check_jacobian(gallop_system *s, const double *q, double W)
   system_dof_name(s, res.worst_K_row, rowname, sizeof rowname);
   system_dof_name(s, res.worst_K_col, colname, sizeof colname);
   printf("jacobian_check_state = equilibrium + reproducible random perturbation, W = %g m/s\n", W);
+  if (s->model->has_aero && fabs(W) < JACOBIAN_CHECK_UREL)
+    printf("jacobian_check_drift = nodes moving at %g m/s against the wind (relative wind as at %g m/s: "
+           "|U|U is not smooth at U = 0)\n", JACOBIAN_CHECK_UREL - fabs(W), JACOBIAN_CHECK_UREL);
   printf("jacobian_error_dF_dq = %.3e (worst: row %s, column %s)\n", res.err_K, rowname, colname);
   system_dof_name(s, res.worst_C_row, rowname, sizeof rowname);
   system_dof_name(s, res.worst_C_col, colname, sizeof colname);
@@ -80,44 +100,53 @@ static int check_jacobian(gallop_system *s, const double *q, double W)
   return ok ? 0 : 1;
 }
 
-int cmd_static(int argc, char **argv)
+typedef struct {
+  const char *nodes, *out, *method, *vtk;
+  int steps, check;
+  double W, profile;
+  cli_range range;
+} static_args;
+
+static const cli_option static_opts[] = {
+  { "--wind", "W", CLI_DOUBLE, offsetof(static_args, W), CLI_WIND, "wind speed, m/s (default: the model's wind.speed)" },
+  { "--steps", "N", CLI_INT, offsetof(static_args, steps), 0, "load steps (default: the model's static.steps)" },
+  { "--nodes", "FILE", CLI_STRING, offsetof(static_args, nodes), CLI_OUTPUT,
+    "write node,x0,y0,z0,ux,uy,uz,rx,ry,rz" },
+  { "--check-jacobian", NULL, CLI_FLAG, offsetof(static_args, check), 0,
+    "compare the analytic Jacobians with central finite differences\n(exit 1 above 1e-6)" },
+  { "--wind-range", "A:B[:S]", CLI_RANGE, offsetof(static_args, range), CLI_WIND,
+    "continuation in wind speed from A to B, step S (default 0.5 m/s), with --out:\n"
+    "wind_speed,swing_deg,twist_deg,midspan_y,midspan_z,max_tension,newton_iterations" },
+  { "--method", "natural|arclength", CLI_STRING, offsetof(static_args, method), 0,
+    "continuation method (default natural; arclength passes folds)" },
+  { "--profile", "W", CLI_DOUBLE, offsetof(static_args, profile), CLI_WIND,
+    "with --out: x,swing_deg,twist_deg,y,z along the span at wind speed W" },
+  { "--out", "FILE", CLI_STRING, offsetof(static_args, out), CLI_OUTPUT, "the CSV of --wind-range or --profile" },
+  { "--vtk", "DIR", CLI_STRING, offsetof(static_args, vtk), CLI_OUTDIR,
+    "ParaView series DIR/static.pvd of the equilibrium (the summary also\ngives each support's reaction)" },
+  CLI_END
+};
+
+static int cmd_static(int argc, char **argv)
 {
-  const char *model_path = NULL, *nodes_path = NULL, *out = NULL, *range = NULL, *vtk = NULL;
-  int check = 0, steps = -1;
-  double W = NAN, profile = NAN;
+  static_args a = { NULL, NULL, "natural", NULL, -1, 0, NAN, NAN, CLI_RANGE_UNSET };
+  const char *model_path;
+  CLI_PARSE(&cli_cmd_static, argc, argv, &a, &model_path);
+  const char *nodes_path = a.nodes, *out = a.out, *vtk = a.vtk;
+  const int check = a.check, steps = a.steps;
+  double W = a.W;
+  const double profile = a.profile;
   cont_method method = CONT_NATURAL;
-  for (int i = 2; i < argc; i++) {
-    if (!strcmp(argv[i], "--nodes") && i + 1 < argc) nodes_path = argv[++i];
-    else if (!strcmp(argv[i], "--wind")) { W = cli_wind("--wind", i + 1 < argc ? argv[i + 1] : NULL); i++; }
-    else if (!strcmp(argv[i], "--steps")) { steps = cli_int_in("--steps", i + 1 < argc ? argv[i + 1] : NULL, 1, GALLOP_STEPS_MAX); i++; }
-    else if (!strcmp(argv[i], "--check-jacobian")) check = 1;
-    else if (!strcmp(argv[i], "--vtk") && i + 1 < argc) vtk = argv[++i];
-    else if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
-    else if (!strcmp(argv[i], "--wind-range") && i + 1 < argc) range = argv[++i];
-    else if (!strcmp(argv[i], "--profile")) { profile = cli_wind("--profile", i + 1 < argc ? argv[i + 1] : NULL); i++; }
-    else if (!strcmp(argv[i], "--method") && i + 1 < argc) {
-      const char *v = argv[++i];
-      if (!strcmp(v, "natural")) method = CONT_NATURAL;
-      else if (!strcmp(v, "arclength")) method = CONT_ARCLENGTH;
-      else { fprintf(stderr, "gallop static: --method must be natural or arclength (got '%s')\n", v); return 2; }
-    }
-    else if (argv[i][0] == '-') { fprintf(stderr, "gallop static: unknown option '%s'\n", argv[i]); return 2; }
-    else if (!model_path) model_path = argv[i];
-    else { fprintf(stderr, "gallop static: unexpected argument '%s'\n", argv[i]); return 2; }
-  }
-  if (!model_path) {
-    fprintf(stderr, "usage: gallop static MODEL [--nodes FILE] [--vtk DIR] [--wind W] [--steps N] [--check-jacobian]\n"
-                    "       gallop static MODEL --wind-range A:B:STEP --out FILE [--method natural|arclength]\n"
-                    "       gallop static MODEL --profile W --out FILE\n");
+  if (!strcmp(a.method, "arclength")) method = CONT_ARCLENGTH;
+  else if (strcmp(a.method, "natural")) {
+    fprintf(stderr, "gallop static: --method must be natural or arclength (got '%s')\n", a.method);
     return 2;
   }
-  double ra = 0, rb = 0, rs = 0;
-  if (range) {
-    if (cli_wind_grid("static", "--wind-range", range, 1, &ra, &rb, &rs)) return 2;
-    if (rb == ra) {
-      fprintf(stderr, "gallop static: --wind-range wants A:B:STEP with STEP > 0 and A != B (got '%s')\n", range);
-      return 2;
-    }
+  const int range = a.range.given;
+  const double ra = a.range.a, rb = a.range.b, rs = a.range.has_step ? a.range.s : 0.5;
+  if (range && (!(rs > 0) || rb == ra)) {
+    fprintf(stderr, "gallop static: --wind-range wants A:B[:STEP] with STEP > 0 and A != B\n");
+    return 2;
   }
   if ((range || !isnan(profile)) && !out) {
     fprintf(stderr, "gallop static: --wind-range and --profile need --out FILE\n");
@@ -149,6 +178,8 @@ int cmd_static(int argc, char **argv)
   printf("load_factor = %.6g\n", res.lambda);
   printf("newton_iterations = %ld\n", res.newton_iters);
   printf("kinsol_solves = %d\n", res.solves);
+  printf("refused_steps = %d (rotation increment above %.3g deg: possible branch jump, step halved)\n",
+         res.refused, STATIC_MAX_ROTATION_STEP * 180.0 / M_PI);
   printf("scaled_residual = %.3e\n", res.fnorm);
   if (rc) fprintf(stderr, "gallop static: %s\n", res.message);
 
@@ -191,3 +222,8 @@ int cmd_static(int argc, char **argv)
   model_free(m);
   return status;
 }
+
+const cli_command cli_cmd_static = {
+  "static", "MODEL [options]", "static equilibrium with KINSOL + KLU, continuation in W, span profiles",
+  "", static_opts, cmd_static
+};
