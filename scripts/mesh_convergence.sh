@@ -98,10 +98,11 @@ awk -F, 'NR == 1 { next } { row[NR] = $0 } $1 == "reference" { for (i = 1; i <= 
 # The limit cycle at l/4 at 10 m/s (gallop orbit: shooting, the amplitude
 # definition of gallop sweep), opt-in: ORBITS="elements:end_length:ratio ..."
 # (end_length 0: uniform), e.g. ORBITS="24:2:2 48:0.5:1.5".  Dense shooting
-# costs about the square of the unknowns (docs/orbits.md): 2 min on 24
-# elements, over 10 min on 64 on a shared 2-core machine, so make paper does
-# not run it; the measured rows are in docs/results.md.  Writes
-# OUTDIR/mesh_convergence_orbit.csv.
+# costs about the square of the unknowns (docs/orbits.md): 100 s on 24
+# graded elements, 25 min on 48 on a shared 2-core machine, so make paper
+# does not run it; the measured rows are in docs/results.md.  Writes
+# OUTDIR/mesh_convergence_orbit.csv.  With every static list empty (REF_N=0
+# UNIFORM= GRADED= STRAIGHT=) only the orbits run and no figure is drawn.
 if [ -n "${ORBITS:-}" ]; then
   ocsv="$out/mesh_convergence_orbit.csv"
   {
@@ -120,5 +121,7 @@ if [ -n "${ORBITS:-}" ]; then
   mv "$ocsv.part" "$ocsv"
   say "wrote $ocsv"
 fi
-gnuplot -e "dir='$out'" scripts/mesh_convergence.gp
-say "wrote $csv, $out/mesh_convergence_errors.csv and $out/mesh_convergence.png"
+if [ "$(wc -l < "$csv")" -gt 1 ]; then
+  gnuplot -e "dir='$out'" scripts/mesh_convergence.gp
+  say "wrote $csv, $out/mesh_convergence_errors.csv and $out/mesh_convergence.png"
+fi
