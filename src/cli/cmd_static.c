@@ -134,6 +134,10 @@ static int cmd_static(int argc, char **argv)
   CLI_PARSE(&cli_cmd_static, argc, argv, &a, &model_path);
   const char *nodes_path = a.nodes, *out = a.out, *vtk = a.vtk;
   const int check = a.check, steps = a.steps;
+  if (steps != -1 && (steps < 1 || steps > GALLOP_STEPS_MAX)) {
+    fprintf(stderr, "gallop static: --steps %d must lie within [1, %d] (as static.steps)\n", steps, GALLOP_STEPS_MAX);
+    return 2;
+  }
   double W = a.W;
   const double profile = a.profile;
   cont_method method = CONT_NATURAL;

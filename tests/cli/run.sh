@@ -104,6 +104,8 @@ run "bad range" 2 'wants A:B or A:B:STEP' "$G" stability "$S1" --wind-range 0:x 
 run "bad --set" 2 "--set needs KEY=VALUE" "$G" check "$S1" --set ice.angle
 run "--set through the reader" 1 "key 'cable.elements'" "$G" check "$S1" --set cable.elements=0
 run "--ice-angle is --set ice.angle" 0 '^ice_angle = 33 deg' "$G" check "$S1" --ice-angle 33
+run "--steps bounded as static.steps" 2 'must lie within \[1, 10000\]' "$G" static "$S1" --steps 100000000
+run "orbit --wind required" 2 '--wind is required' "$G" orbit "$S1"
 run "onset --step still accepted" 0 'deprecated' "$G" onset "$S1" --wind-range 0:2 --step 1 --out "$T/o.csv"
 
 # 4. outputs and paths
