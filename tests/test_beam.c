@@ -12,7 +12,10 @@
  *     matrix at the reference, the consistent geometric stiffness under
  *     prestress, the taut string (free and clamped rotations);
  *   - mutants (terms removed on purpose through beam_corot_eval_opt) that
- *     the string and geometric checks must reject.
+ *     the string and geometric checks must reject;
+ *   - suite beam_terms: each of the five tangent terms of beam_corot_terms.h
+ *     against central differences of the one factor of f = E (r_l N + P^T m)
+ *     that it differentiates, the others frozen; the five sum to K.
  */
 #include <criterion/criterion.h>
 #include <math.h>
@@ -20,6 +23,7 @@
 
 #include "core/so3.h"
 #include "elements/beam_corot.h"
+#include "elements/beam_corot_terms.h"
 #include "elements/beam_local.h"
 
 #ifndef M_PI
@@ -120,24 +124,31 @@ static void bt_random_state(const bt_case *c, double phimax, double dmax, bt_ele
 
 /* Central differences of f: translations x_i += h_x e_k, rotations
  * R_i <- exp(h_w e_k) R_i (spatial spin). */
+static bt_elem bt_perturbed(const bt_elem *e0, int col, int sgn, double hx, double hw)
+{
+  const int node = col / 6, rot = (col % 6) >= 3, k = col % 3;
+  bt_elem e = *e0;
+  if (!rot) {
+    double *x = node ? e.x2 : e.x1;
+    x[k] += sgn * hx;
+  } else {
+    double w[3] = { 0, 0, 0 }, Ew[9], Rn[9];
+    double *R = node ? e.R2 : e.R1;
+    w[k] = sgn * hw;
+    so3_exp(w, Ew);
+    mat3_mul(Ew, R, Rn);
+    memcpy(R, Rn, sizeof Rn);
+  }
+  return e;
+}
+
 static void bt_fd_tangent(const bt_elem *e0, int opts, double hx, double hw, double Kfd[144])
 {
   for (int col = 0; col < 12; col++) {
-    const int node = col / 6, rot = (col % 6) >= 3, k = col % 3;
+    const int rot = (col % 6) >= 3;
     double fp[12], fm[12];
     for (int sgn = -1; sgn <= 1; sgn += 2) {
-      bt_elem e = *e0;
-      if (!rot) {
-        double *x = node ? e.x2 : e.x1;
-        x[k] += sgn * hx;
-      } else {
-        double w[3] = { 0, 0, 0 }, Ew[9], Rn[9];
-        double *R = node ? e.R2 : e.R1;
-        w[k] = sgn * hw;
-        so3_exp(w, Ew);
-        mat3_mul(Ew, R, Rn);
-        memcpy(R, Rn, sizeof Rn);
-      }
+      const bt_elem e = bt_perturbed(e0, col, sgn, hx, hw);
       bt_eval(&e, opts, sgn > 0 ? fp : fm, NULL, NULL);
     }
     for (int row = 0; row < 12; row++) Kfd[12 * row + col] = (fp[row] - fm[row]) / (2.0 * (rot ? hw : hx));
@@ -966,4 +977,201 @@ Test(beam, reports_local_rotation_near_pi)
   double f[12], K[144];
   cr_assert_eq(bt_eval(&e, 0, f, K, NULL), 1);
   for (int i = 0; i < 12; i++) cr_assert_eq(f[i], 0.0);
+}
+
+/* ---------------------------------------------------------------------- */
+/* the tangent term by term (beam_corot_terms.h)                            */
+
+/* f = E (r_l N + P^T Tb^T m_bar): by the product rule dK is the sum of the
+ * variations of one factor each, the others frozen at the base state:
+ *   (1) N, m_bar through a(d) (K_l)      (2) Tb^T = Ts^-T(theta(d))
+ *   (3) E r_l = [-r1 0 r1 0] under N     (4) E under Q = P^T m
+ *   (5) P^T under m.
+ * bt_term_factor evaluates that factor at a perturbed state; its central
+ * differences must equal the term's function. */
+typedef struct {
+  const double *T1, *T2, *a0;    /* reference triads, reference local rotations */
+  beam_corot_kin k;
+  double N, fl[7], Kl[49], Ti1[9], Ti2[9], m[6], Q[12];
+} bt_base;
+
+static void bt_local_of(const bt_elem *e, const bt_base *b, const beam_corot_kin *k,
+                        double fl[7], double Kl[49], double *N)
+{
+  const double a[7] = { k->ln - e->L0, k->th1[0], k->th1[1], k->th1[2],
+                        k->th2[0], k->th2[1], k->th2[2] };
+  *N = beam_local_eval_ref(&e->s, e->L0, a, b->a0, 0, fl, Kl);
+}
+
+static void bt_base_eval(const bt_elem *e, const beam_curvature *cv, bt_base *b)
+{
+  static const double zero[7] = { 0 };
+  static double a0[7];
+  b->T1 = cv ? cv->T1 : e->E0;
+  b->T2 = cv ? cv->T2 : e->E0;
+  if (cv) {
+    a0[0] = 0.0;
+    memcpy(a0 + 1, cv->th01, sizeof cv->th01);
+    memcpy(a0 + 4, cv->th02, sizeof cv->th02);
+  }
+  b->a0 = cv ? a0 : zero;
+  cr_assert_geq(beam_corot_kinematics(e->x1, e->x2, e->R1, e->R2, b->T1, b->T2, &b->k), 0);
+  bt_local_of(e, b, &b->k, b->fl, b->Kl, &b->N);
+  so3_tangent_inv(b->k.th1, b->Ti1);
+  so3_tangent_inv(b->k.th2, b->Ti2);
+  mat3_tvec(b->Ti1, b->fl + 1, b->m);
+  mat3_tvec(b->Ti2, b->fl + 4, b->m + 3);
+  double fl12[12];
+  beam_corot_force_local(&b->k, b->N, b->m, b->Q, fl12);
+}
+
+static void bt_term_factor(int term, const bt_elem *e, const bt_base *b, double g[12])
+{
+  beam_corot_kin k;
+  beam_corot_kinematics(e->x1, e->x2, e->R1, e->R2, b->T1, b->T2, &k);
+  const double *Rr = b->k.Rr, zero6[6] = { 0 };
+  double v[12], Q[12], m[6], fl[7], N, Ti[9];
+  switch (term) {
+  case 1:  /* N and m_bar at a(d), Ts^-T, P, E frozen */
+    bt_local_of(e, b, &k, fl, NULL, &N);
+    mat3_tvec(b->Ti1, fl + 1, m);
+    mat3_tvec(b->Ti2, fl + 4, m + 3);
+    beam_corot_force_local(&b->k, N, m, Q, v);
+    break;
+  case 2:  /* Ts^-T(theta(d)) at the base m_bar */
+    so3_tangent_inv(k.th1, Ti);
+    mat3_tvec(Ti, b->fl + 1, m);
+    so3_tangent_inv(k.th2, Ti);
+    mat3_tvec(Ti, b->fl + 4, m + 3);
+    beam_corot_force_local(&b->k, 0.0, m, Q, v);
+    break;
+  case 3:  /* the chord r1(d) under the base N */
+    beam_corot_force_local(&k, b->N, zero6, Q, v);
+    Rr = k.Rr;
+    break;
+  case 4:  /* the frame E(d) under the base Q = P^T m */
+    memcpy(v, b->Q, sizeof v);
+    Rr = k.Rr;
+    break;
+  default: /* 5: P(d)^T at the base m, local components */
+    beam_corot_force_local(&k, 0.0, b->m, v, Q);
+    break;
+  }
+  bt_rot12(Rr, v, g);
+}
+
+static void bt_term_tangent(int term, const bt_base *b, double K[144])
+{
+  double Kc[12][12] = { { 0 } };
+  switch (term) {
+  case 1: beam_corot_k_material(&b->k, b->Kl, b->Ti1, b->Ti2, Kc); break;
+  case 2: beam_corot_k_h(&b->k, b->fl + 1, b->Ti1, b->Ti2, Kc); break;
+  case 3: beam_corot_k_dn(&b->k, b->N, Kc); break;
+  case 4: beam_corot_k_frame(&b->k, b->Q, Kc); break;
+  default: beam_corot_k_dg(&b->k, b->m, Kc); break;
+  }
+  beam_corot_to_global(b->k.Rr, Kc, K);
+}
+
+/* A random curved reference for e: nodal tangents up to 0.3 rad off E0 e1. */
+static void bt_random_curvature(const bt_elem *e, beam_curvature *cv)
+{
+  const double X1[3] = { 0, 0, 0 };
+  double X2[3], t1[3], t2[3], w[3], C[9];
+  const double e1[3] = { e->E0[0], e->E0[3], e->E0[6] };
+  for (int i = 0; i < 3; i++) X2[i] = e->L0 * e1[i];
+  bt_vec(0.3, w);
+  so3_exp(w, C);
+  mat3_vec(C, e1, t1);
+  bt_vec(0.3, w);
+  so3_exp(w, C);
+  mat3_vec(C, e1, t2);
+  cr_assert_eq(beam_curvature_init(cv, e->E0, X1, X2, t1, t2), 0);
+}
+
+/* Worst relative error of term `term` against the central differences of its
+ * factor over straight and curved random states (local rotations up to 0.4
+ * and 1.2 rad, the three sections). */
+static double bt_term_error(int term)
+{
+  double worst = 0.0;
+  for (unsigned ic = 0; ic < sizeof bt_cases / sizeof bt_cases[0]; ic++)
+    for (int rep = 0; rep < 8; rep++) {
+      bt_elem e;
+      bt_random_state(&bt_cases[ic], rep < 4 ? 0.4 : 1.2, 0.05, &e);
+      beam_curvature cv;
+      bt_random_curvature(&e, &cv);
+      for (int curved = 0; curved < 2; curved++) {
+        bt_base b;
+        bt_base_eval(&e, curved ? &cv : NULL, &b);
+        double K[144], Kfd[144], gp[12], gm[12];
+        const double hx = 1e-6 * b.k.ln, hw = 1e-6;
+        bt_term_tangent(term, &b, K);
+        for (int col = 0; col < 12; col++) {
+          const int rot = (col % 6) >= 3;
+          const bt_elem ep = bt_perturbed(&e, col, 1, hx, hw);
+          const bt_elem em = bt_perturbed(&e, col, -1, hx, hw);
+          bt_term_factor(term, &ep, &b, gp);
+          bt_term_factor(term, &em, &b, gm);
+          for (int row = 0; row < 12; row++)
+            Kfd[12 * row + col] = (gp[row] - gm[row]) / (2.0 * (rot ? hw : hx));
+        }
+        const bt_err r = bt_compare(K, Kfd);
+        cr_assert(isfinite(r.fro), "term %d: zero tangent", term);
+        worst = fmax(worst, fmax(r.fro, r.ent));
+      }
+    }
+  cr_log_info("beam tangent term %d vs FD of its factor (48 states): %.2e\n", term, worst);
+  return worst;
+}
+
+Test(beam_terms, k1_material_is_the_variation_of_the_local_forces)
+{
+  cr_assert_lt(bt_term_error(1), 1e-6);
+}
+
+Test(beam_terms, k2_kh_is_the_variation_of_ts_inverse_transpose)
+{
+  cr_assert_lt(bt_term_error(2), 1e-6);
+}
+
+Test(beam_terms, k3_dn_is_the_turning_chord_under_n)
+{
+  cr_assert_lt(bt_term_error(3), 1e-6);
+}
+
+Test(beam_terms, k4_frame_is_the_turning_frame_under_q)
+{
+  cr_assert_lt(bt_term_error(4), 1e-6);
+}
+
+Test(beam_terms, k5_dg_is_the_variation_of_p_at_fixed_m)
+{
+  cr_assert_lt(bt_term_error(5), 1e-6);
+}
+
+/* The element is the sum of its terms (the composition in beam_corot.c). */
+Test(beam_terms, five_terms_sum_to_the_element_tangent)
+{
+  double worst = 0.0;
+  for (int rep = 0; rep < 6; rep++) {
+    bt_elem e;
+    bt_random_state(&bt_cases[rep % 3], 1.2, 0.05, &e);
+    beam_curvature cv;
+    bt_random_curvature(&e, &cv);
+    for (int curved = 0; curved < 2; curved++) {
+      bt_base b;
+      bt_base_eval(&e, curved ? &cv : NULL, &b);
+      double K[144], Kt[144], sum[144] = { 0 }, f[12];
+      beam_corot_eval_opt(&e.s, e.L0, e.E0, e.x1, e.x2, e.R1, e.R2, curved ? &cv : NULL, 0,
+                          f, K, NULL);
+      for (int t = 1; t <= 5; t++) {
+        bt_term_tangent(t, &b, Kt);
+        for (int i = 0; i < 144; i++) sum[i] += Kt[i];
+      }
+      worst = fmax(worst, bt_maxrel(sum, K));
+    }
+  }
+  cr_log_info("beam tangent = sum of the five terms: %.2e\n", worst);
+  cr_assert_lt(worst, 1e-13);
 }
