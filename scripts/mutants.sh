@@ -6,12 +6,16 @@
 # must change exactly one line), rebuilds, runs the whole suite, lists the
 # tests that failed and puts the file back.  The working tree is not
 # touched.  "old" counts the failing tests outside the suites added by
-# issue 16 (torsion, rayleigh_eccentric), i.e. the suite before them; "new"
-# those inside.  A mutant is killed when at least one test fails.
+# issue 16 (torsion, rayleigh_eccentric, beam_terms), i.e. the suite before
+# them; "new" those inside.  A mutant is killed when at least one test fails.
 #
-#   scripts/mutants.sh [JOBS]      about 1 min per mutant on 2 cores
+#   scripts/mutants.sh [JOBS [ID...]]   about 1 min per mutant on 2 cores;
+#                                       IDs (M1 ...) run only those mutants
 set -eu
 JOBS=${1:-2}
+[ $# -gt 0 ] && shift
+ONLY="$*"
+NEW='^(torsion|rayleigh_eccentric|beam_terms)::'
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 WORK=$(mktemp -d /tmp/gallop_mutants_XXXXXX)
 trap 'rm -rf "$WORK"' EXIT
@@ -26,11 +30,16 @@ M3|src/model/mesh_frames.c|s/A0\[k\] = ca \* p\[k\] + sa \* q\[k\]/A0[k] = ca * 
 M4|src/elements/eccentricity.c|s/const double c = len \* mass \* ecc;/const double c = 0.5 * len * mass * ecc;/|eccentricity torque and its tangent halved
 M5|src/analysis/modes.c|s/jrot > 0 ? jrot \* s->trib\[i\]/jrot > 0 ? jrot/|classifier torsional weight without the tributary length
 M6|src/analysis/dynamics.c|s/o->rtol = 1e-6;/o->rtol = 1e-4;/|default relative tolerance 100x looser
-M7|src/system/system_damping.c|s/s->ray_a \* s->node_mass\[i\]/0.5 * s->ray_a * s->node_mass[i]/|Rayleigh mass term halved'
+M7|src/system/system_damping.c|s/s->ray_a \* s->node_mass\[i\]/0.5 * s->ray_a * s->node_mass[i]/|Rayleigh mass term halved
+M8|src/elements/beam_corot_terms.c|s/+ mu \* th2m\[i\] \* th\[j\];/;/|beam K_h without its mu term (tangent term 2)
+M9|src/elements/beam_corot_terms.c|s/Kc\[3\]\[j\] -= 0.5 \* sm0 \* geta12;/;/|beam dG without the eta12 variation (tangent term 5)'
 
 printf '| mutant | change | failing tests (old suite) | failing tests (issue-16 tests) | killed before / after |\n'
 printf '| --- | --- | --- | --- | --- |\n'
 echo "$MUTANTS" | while IFS='|' read -r id file expr what; do
+  if [ -n "$ONLY" ]; then
+    case " $ONLY " in *" $id "*) ;; *) continue ;; esac
+  fi
   cp "$file" "$file.orig"
   sed "$expr" "$file.orig" > "$file"
   n=$(diff "$file.orig" "$file" | grep -c '^>' || true)
@@ -41,8 +50,8 @@ echo "$MUTANTS" | while IFS='|' read -r id file expr what; do
   if make -s -j"$JOBS" build/test_gallop >/dev/null 2>&1; then
     build/test_gallop --jobs "$JOBS" > out.txt 2>&1 || true
     fails=$(grep -E '^\[FAIL\]' out.txt | sed 's/^\[FAIL\] \([^:]*::[^:]*\):.*/\1/' | sort -u)
-    old=$(printf '%s\n' "$fails" | grep -v -E '^(torsion|rayleigh_eccentric)::' | grep -c . || true)
-    new=$(printf '%s\n' "$fails" | grep -E '^(torsion|rayleigh_eccentric)::' | grep -c . || true)
+    old=$(printf '%s\n' "$fails" | grep -v -E "$NEW" | grep -c . || true)
+    new=$(printf '%s\n' "$fails" | grep -E "$NEW" | grep -c . || true)
     before=$([ "$old" -gt 0 ] && echo killed || echo survived)
     after=$([ $((old + new)) -gt 0 ] && echo killed || echo survived)
     printf '| %s | %s | %s | %s | %s / %s |\n' "$id" "$what" "$old" "$new" "$before" "$after"
