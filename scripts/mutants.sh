@@ -2,7 +2,8 @@
 # mutants.sh -- the mutation study of docs/verification.md (issue 16).
 #
 # Copies the committed tree (HEAD) to a scratch directory, builds the test
-# binary, then for each mutant below: applies it (one sed substitution that
+# binary and build/gallop (the CLI tests run it), then for each mutant below:
+# applies it (one sed substitution that
 # must change exactly one line), rebuilds, runs the whole suite, lists the
 # tests that failed and puts the file back.  The working tree is not
 # touched.  "old" counts the failing tests outside the suites added by
@@ -21,7 +22,7 @@ WORK=$(mktemp -d /tmp/gallop_mutants_XXXXXX)
 trap 'rm -rf "$WORK"' EXIT
 (cd "$ROOT" && git archive HEAD) | tar -x -C "$WORK"
 cd "$WORK"
-make -s -j"$JOBS" build/test_gallop >/dev/null
+make -s -j"$JOBS" build/test_gallop build/gallop >/dev/null
 
 # id | file | sed expression | what it breaks
 MUTANTS='M1|src/system/ode_rotary.c|s/o->inertia\[kr\] = rotary_inertia \* s->trib\[a\]/o->inertia[kr] = 2.0 * rotary_inertia * s->trib[a]/|lumped rotary inertia doubled
@@ -47,7 +48,7 @@ echo "$MUTANTS" | while IFS='|' read -r id file expr what; do
     echo "$id: the substitution changed $n lines of $file (expected 1)" >&2
     mv "$file.orig" "$file"; exit 1
   fi
-  if make -s -j"$JOBS" build/test_gallop >/dev/null 2>&1; then
+  if make -s -j"$JOBS" build/test_gallop build/gallop >/dev/null 2>&1; then
     build/test_gallop --jobs "$JOBS" > out.txt 2>&1 || true
     fails=$(grep -E '^\[FAIL\]' out.txt | sed 's/^\[FAIL\] \([^:]*::[^:]*\):.*/\1/' | sort -u)
     old=$(printf '%s\n' "$fails" | grep -v -E "$NEW" | grep -c . || true)
