@@ -2,11 +2,10 @@
 # mutants.sh -- the mutation study of docs/verification.md (issue 16).
 #
 # Copies the committed tree (HEAD) to a scratch directory, builds the test
-# binary and build/gallop (the CLI tests run it), then for each mutant below:
-# applies it (one sed substitution that
-# must change exactly one line), rebuilds, runs the whole suite, lists the
-# tests that failed and puts the file back.  The working tree is not
-# touched.  "old" counts the failing tests outside the suites added by
+# binary and build/gallop (the CLI tests run it), then for each mutant
+# below: applies it (one sed substitution that must change exactly one
+# line), rebuilds, runs the whole suite, lists the tests that failed and
+# puts the file back.  The working tree is not touched.  "old" counts the failing tests outside the suites added by
 # issue 16 (torsion, rayleigh_eccentric, beam_terms), i.e. the suite before
 # them; "new" those inside.  A mutant is killed when at least one test fails.
 #
