@@ -448,20 +448,10 @@ Test(beam, force_is_gradient_of_energy)
       const double L = e.L0, hx = 1e-6 * L, hw = 1e-6;
       double err = 0, fsc = 0;
       for (int col = 0; col < 12; col++) {
-        const int node = col / 6, rot = (col % 6) >= 3, k = col % 3;
+        const int rot = (col % 6) >= 3;
         double U[2];
         for (int sgn = -1; sgn <= 1; sgn += 2) {
-          bt_elem ep = e;
-          if (!rot) {
-            (node ? ep.x2 : ep.x1)[k] += sgn * hx;
-          } else {
-            double w[3] = { 0, 0, 0 }, Ew[9], Rn[9];
-            double *R = node ? ep.R2 : ep.R1;
-            w[k] = sgn * hw;
-            so3_exp(w, Ew);
-            mat3_mul(Ew, R, Rn);
-            memcpy(R, Rn, sizeof Rn);
-          }
+          const bt_elem ep = bt_perturbed(&e, col, sgn, hx, hw);
           U[sgn > 0] = bt_energy(&ep);
         }
         const double g = (U[1] - U[0]) / (2.0 * (rot ? hw : hx));
