@@ -16,66 +16,65 @@
  *   stderr one progress line per point when stderr is a terminal.
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "../analysis/onset.h"
-#include "../analysis/orbit_branch.h"
+#include "analysis/onset.h"
+#include "analysis/orbit_branch.h"
 #include "cli.h"
 
-static const char branch_usage[] =
-  "usage: gallop branch MODEL --out FILE [--wind-range A:B] [--from-hopf onset|restabilization|W]\n"
-  "                     [--orbits FILE] [--eps A] [--step DS] [--max-step DS] [--max-points N]\n"
-  "                     [--bisections N] [--rtol R] [--atol A] [--ftol F] [--ice-angle DEG]\n";
-
 typedef struct {
-  const char *model, *out, *orbits, *from;
-  double A, B, ice_angle;
+  const char *out, *orbits, *from;
+  cli_range range;
   branch_options b;
   orbit_options o;
+  double A, B;
 } branch_args;
 
-/* 0, or 2 after a usage message. */
-static int branch_parse(int argc, char **argv, branch_args *a)
+static const cli_option branch_opts[] = {
+  { "--out", "FILE", CLI_STRING, offsetof(branch_args, out), CLI_OUTPUT,
+    "the branch, one row per point (required): wind_speed,period,amplitude_quarter,\n"
+    "amplitude_quarter_y,amplitude_quarter_z,amplitude_mid,max_tension,min_tension,\n"
+    "stable,max_multiplier,bifurcation,newton_iterations" },
+  { "--wind-range", "A:B", CLI_RANGE, offsetof(branch_args, range), CLI_WIND,
+    "stop when W leaves [A, B], m/s (default 0:30)" },
+  { "--from-hopf", "onset|restabilization|W", CLI_STRING, offsetof(branch_args, from), 0,
+    "the Hopf point to start from (default onset)" },
+  { "--orbits", "FILE", CLI_STRING, offsetof(branch_args, orbits), CLI_OUTPUT,
+    "point,wind_speed,t,y_quarter,z_quarter: the l/4 orbit at every point" },
+  { "--eps", "A", CLI_DOUBLE, offsetof(branch_args, b.eps), CLI_POSITIVE, "amplitude of the first orbit, m" },
+  { "--step", "DS", CLI_DOUBLE, offsetof(branch_args, b.step.step), CLI_POSITIVE, "first arclength step" },
+  { "--max-step", "DS", CLI_DOUBLE, offsetof(branch_args, b.ds_max), CLI_POSITIVE, "largest arclength step" },
+  { "--max-points", "N", CLI_INT, offsetof(branch_args, b.step.max_points), 0, "points at most (>= 2)" },
+  { "--bisections", "N", CLI_INT, offsetof(branch_args, b.bisections), 0,
+    "bisections locating each special point (>= 0)" },
+  { "--rtol", "R", CLI_DOUBLE, offsetof(branch_args, o.rtol), CLI_POSITIVE, "IDAS relative tolerance" },
+  { "--atol", "A", CLI_DOUBLE, offsetof(branch_args, o.atol), CLI_POSITIVE, "IDAS absolute tolerance" },
+  { "--ftol", "F", CLI_DOUBLE, offsetof(branch_args, o.ftol), CLI_POSITIVE, "Newton tolerance" },
+  CLI_END
+};
+
+/* 0, or 2 after a usage message; -1 after --help. */
+static int branch_parse(int argc, char **argv, branch_args *a, const char **model)
 {
   memset(a, 0, sizeof *a);
   a->from = "onset";
-  a->A = 0.0;
-  a->B = 30.0;
-  a->ice_angle = NAN;
+  a->range = (cli_range)CLI_RANGE_UNSET;
   branch_options_default(&a->b);
   orbit_options_default(&a->o);
-  const char *range = NULL;
-  for (int i = 2; i < argc; i++) {
-    const char *val = i + 1 < argc ? argv[i + 1] : NULL;
-    if (!strcmp(argv[i], "--out") && val) { a->out = val; i++; }
-    else if (!strcmp(argv[i], "--orbits") && val) { a->orbits = val; i++; }
-    else if (!strcmp(argv[i], "--from-hopf") && val) { a->from = val; i++; }
-    else if (!strcmp(argv[i], "--wind-range") && val) { range = val; i++; }
-    else if (!strcmp(argv[i], "--eps")) { a->b.eps = cli_double("--eps", val); i++; }
-    else if (!strcmp(argv[i], "--step")) { a->b.step.step = cli_double("--step", val); i++; }
-    else if (!strcmp(argv[i], "--max-step")) { a->b.ds_max = cli_double("--max-step", val); i++; }
-    else if (!strcmp(argv[i], "--max-points")) { a->b.step.max_points = cli_int("--max-points", val); i++; }
-    else if (!strcmp(argv[i], "--bisections")) { a->b.bisections = cli_int("--bisections", val); i++; }
-    else if (!strcmp(argv[i], "--rtol")) { a->o.rtol = cli_double("--rtol", val); i++; }
-    else if (!strcmp(argv[i], "--atol")) { a->o.atol = cli_double("--atol", val); i++; }
-    else if (!strcmp(argv[i], "--ftol")) { a->o.ftol = cli_double("--ftol", val); i++; }
-    else if (!strcmp(argv[i], "--ice-angle")) { a->ice_angle = cli_double("--ice-angle", val); i++; }
-    else if (argv[i][0] == '-') { fprintf(stderr, "gallop branch: unknown option '%s'\n%s", argv[i], branch_usage); return 2; }
-    else if (!a->model) a->model = argv[i];
-    else { fprintf(stderr, "gallop branch: unexpected argument '%s'\n", argv[i]); return 2; }
-  }
-  if (!a->model || !a->out) { fputs(branch_usage, stderr); return 2; }
-  char tail;
-  if (range && (sscanf(range, "%lf:%lf%c", &a->A, &a->B, &tail) != 2 || !(a->A >= 0) || !(a->B > a->A))) {
-    fprintf(stderr, "gallop branch: --wind-range '%s' must be A:B with 0 <= A < B\n", range);
+  const int rc = cli_parse(&cli_cmd_branch, argc, argv, a, model);
+  if (rc) return rc;
+  if (cli_require(&cli_cmd_branch, "--out", a->out)) return 2;
+  a->A = a->range.given ? a->range.a : 0.0;
+  a->B = a->range.given ? a->range.b : 30.0;
+  if (!(a->B > a->A)) {
+    fprintf(stderr, "gallop branch: --wind-range must be A:B with A < B\n");
     return 2;
   }
-  if (!(a->b.eps > 0) || !(a->b.step.step > 0) || !(a->b.ds_max > 0) || a->b.step.max_points < 2 ||
-      a->b.bisections < 0 || !(a->o.rtol > 0) || !(a->o.atol > 0) || !(a->o.ftol > 0)) {
-    fprintf(stderr, "gallop branch: --eps, --step, --max-step, --rtol, --atol, --ftol must be > 0, "
-                    "--max-points >= 2, --bisections >= 0\n");
+  if (a->b.step.max_points < 2 || a->b.bisections < 0) {
+    fprintf(stderr, "gallop branch: --max-points must be >= 2 and --bisections >= 0\n");
     return 2;
   }
   a->b.A = a->A;
@@ -88,6 +87,7 @@ typedef struct {
   int progress;
   int nspecial;
   char special[64][160];
+  double max_amp, max_amp_W; /* the largest l/4 amplitude on the branch */
 } branch_out;
 
 static int orbit_row(void *ctx, int index, double W, double t, const double h[5])
@@ -106,6 +106,7 @@ static int point_row(void *ctx, const branch_point *p)
           p->newton_iters);
   fflush(bo->f);
   if (bo->fo) fflush(bo->fo);
+  if (!(p->m.amplitude_quarter <= bo->max_amp)) bo->max_amp = p->m.amplitude_quarter, bo->max_amp_W = p->W;
   if (p->bifurcation[0] && bo->nspecial < 64)
     snprintf(bo->special[bo->nspecial++], sizeof bo->special[0], "%s = %.6f m/s, amplitude %.6g m, period %.6g s",
              p->bifurcation, p->W, p->m.amplitude_quarter, p->T);
@@ -116,14 +117,14 @@ static int point_row(void *ctx, const branch_point *p)
   return 0;
 }
 
-int cmd_branch(int argc, char **argv)
+static int cmd_branch(int argc, char **argv)
 {
   branch_args a;
-  int status = branch_parse(argc, argv, &a);
-  if (status) return status;
-  gallop_model *m = cli_read_model(a.model);
+  const char *model_path;
+  int status = branch_parse(argc, argv, &a, &model_path);
+  if (status) return status < 0 ? 0 : status;
+  gallop_model *m = cli_read_model(model_path);
   if (!m) return 1;
-  if (!isnan(a.ice_angle)) onset_set_ice_angle(m, a.ice_angle);
   char err[1024];
   orbit_ctx *c = orbit_create(m, &a.o, err, sizeof err);
   if (!c) { fprintf(stderr, "gallop branch: %s\n", err); model_free(m); return 1; }
@@ -172,7 +173,6 @@ int cmd_branch(int argc, char **argv)
   }
   bo.progress = cli_progress_enabled();
   printf("model = %s\n", m->path);
-  if (!isnan(a.ice_angle)) printf("ice_angle = %.6g deg\n", a.ice_angle);
   printf("wind_range = %g:%g m/s\n", a.A, a.B);
   printf("hopf_start = %.6f m/s (%s)\n", Wh, a.from);
   printf("unknowns = %d (section state) + period + wind speed\n", c->nd);
@@ -182,6 +182,7 @@ int cmd_branch(int argc, char **argv)
   const int rc = branch_run(c, Wh, &a.b, point_row, a.orbits ? orbit_row : NULL, &bo, &res);
   for (int k = 0; k < bo.nspecial; k++) printf("%s\n", bo.special[k]);
   printf("points = %d\n", res.points);
+  if (res.points > 0) printf("max_amplitude_quarter = %.9g m (at W = %.6f m/s)\n", bo.max_amp, bo.max_amp_W);
   if (rc) {
     fprintf(stderr, "gallop branch: %s\n", res.message);
     printf("stopped = %s\n", res.failed ? "loss of convergence" : "error");
@@ -198,3 +199,14 @@ done:
   model_free(m);
   return status;
 }
+
+const cli_command cli_cmd_branch = {
+  "branch", "MODEL --out FILE [options]",
+  "the branch of periodic orbits in W from a Hopf point, with its special points",
+  "Pseudo-arclength continuation of the shooting equations in (x0, T, W) from a Hopf\n"
+  "point of `gallop onset`, with the Floquet multipliers at every point; folds,\n"
+  "period doublings and torus points are located by bisection (docs/orbits.md).\n"
+  "Summary: each special point (hopf, fold, period-doubling, torus, end) with W and\n"
+  "amplitude, points, max_amplitude_quarter.\n",
+  branch_opts, cmd_branch
+};

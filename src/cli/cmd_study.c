@@ -11,6 +11,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include <limits.h>
 #include <signal.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -66,22 +67,26 @@ int study_run_serial(const study_job *j)
   return status;
 }
 
+typedef struct {
+  const char *out;
+  int resume, jobs;
+} study_args;
+
+static const cli_option study_opts[] = {
+  { "--out", "FILE", CLI_STRING, offsetof(study_args, out), CLI_OUTPUT, "one CSV row per case (required)" },
+  { "--resume", NULL, CLI_FLAG, offsetof(study_args, resume), 0, "continue a study into an existing FILE (docs/study-format.md)" },
+  { "--jobs", "N", CLI_INT, offsetof(study_args, jobs), 0, "cases run at once (1..1024, default 1)" },
+  CLI_END
+};
+
 int cmd_study(int argc, char **argv)
 {
-  const char *path = NULL, *out = NULL;
-  int resume = 0, jobs = 1;
-  for (int i = 2; i < argc; i++) {
-    if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
-    else if (!strcmp(argv[i], "--resume")) resume = 1;
-    else if (!strcmp(argv[i], "--jobs")) { jobs = cli_int("--jobs", i + 1 < argc ? argv[i + 1] : NULL); i++; }
-    else if (argv[i][0] == '-') { fprintf(stderr, "gallop study: unknown option '%s'\n", argv[i]); return 2; }
-    else if (!path) path = argv[i];
-    else { fprintf(stderr, "gallop study: unexpected argument '%s'\n", argv[i]); return 2; }
-  }
-  if (!path || !out) {
-    fprintf(stderr, "usage: gallop study STUDY.cfg --out FILE [--resume] [--jobs N]\n");
-    return 2;
-  }
+  study_args a = { NULL, 0, 1 };
+  const char *path;
+  CLI_PARSE(&cli_cmd_study, argc, argv, &a, &path);
+  const char *out = a.out;
+  const int resume = a.resume, jobs = a.jobs;
+  if (cli_require(&cli_cmd_study, "--out", out)) return 2;
   if (jobs < 1 || jobs > 1024) { fprintf(stderr, "gallop study: --jobs must be 1..1024 (got %d)\n", jobs); return 2; }
   if (cli_has_sets()) {
     fprintf(stderr, "gallop study: --set does not apply to a study: give the key as a parameter with one value\n");
@@ -114,3 +119,10 @@ int cmd_study(int argc, char **argv)
   study_free(s);
   return rc;
 }
+
+const cli_command cli_cmd_study = {
+  "study", "STUDY.cfg --out FILE [--resume] [--jobs N]",
+  "a parameter study: every case of the study file run as its analysis with --set overrides",
+  "One CSV row per case; under mpirun the cases are shared by the ranks\n(docs/study-format.md).\n",
+  study_opts, cmd_study
+};
