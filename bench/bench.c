@@ -33,10 +33,15 @@
  *   eigen_*      the least stable modes at 10 m/s: modes_compute_with
  *                MODES_DENSE (dggev) against MODES_ARNOLDI (shift-invert,
  *                modes_arpack.h, with the shapes classified) for S1 on
- *                N = 64 ... 1024 elements (dense up to N = 256).
+ *                N = 64 ... 1024 elements (dense up to N = 256);
+ *   orbit_*      one periodic orbit of S1 at 10 m/s as `gallop orbit`
+ *                (settled start, shooting with IDAS sensitivities, dgeev),
+ *                with its time split (settling, plain flows, sensitivity
+ *                flows, dense linear algebra), against the 600 s `gallop
+ *                run` at rtol 1e-6 of the dynamics section run again here.
  *
  * An optional second argument selects sections by name (comma separated:
- * scaling, continuation, sweep, dynamics, jacobian, eigen; the CSV then
+ * scaling, continuation, sweep, dynamics, jacobian, eigen, orbit; the CSV then
  * goes to /tmp/gallop_bench_partial.csv); the default runs all, writes
  * bench/results.csv and is what docs/performance.md reports.
  */
@@ -53,7 +58,9 @@
 
 #include "analysis/continuation.h"
 #include "analysis/dynamics.h"
+#include "analysis/floquet.h"
 #include "analysis/modes_arpack.h"
+#include "analysis/orbit_shoot.h"
 #include "analysis/stability.h"
 #include "analysis/static_solve.h"
 #include "system/system.h"
@@ -497,6 +504,82 @@ static void bench_eigen(const char *root, eig_row rows[4])
   }
 }
 
+/* ---- one periodic orbit against a settling run ----------------------------- */
+
+typedef struct {
+  double t_settle, t_integrate, t_sens, t_linalg, t_total, t_run600;
+  double period, amplitude, max_multiplier, trivial;
+  int iters, ok;
+} orbit_row;
+
+static void bench_orbit(const char *root, orbit_row *r)
+{
+  memset(r, 0, sizeof *r);
+  char path[512], err[1024];
+  snprintf(path, sizeof path, "%s/models/benchmark/S1.cfg", root);
+  gallop_model *m = model_read(path, err, sizeof err);
+  if (!m) { fprintf(stderr, "bench: %s\n", err); return; }
+  orbit_options o;
+  orbit_options_default(&o);
+  const double W = 10.0, t0 = now();
+  orbit_ctx *c = orbit_create(m, &o, err, sizeof err);
+  double *x = c ? malloc((size_t)c->nd * sizeof *x) : NULL;
+  orbit_solution sol;
+  memset(&sol, 0, sizeof sol);
+  floquet_result fl;
+  memset(&fl, 0, sizeof fl);
+  double T = NAN;
+  sweep_state st;
+  if (!c || !x) fprintf(stderr, "bench: orbit: %s\n", c ? "out of memory" : err);
+  else if (orbit_start_settle(c, W, x, &T, &st, err, sizeof err)) fprintf(stderr, "bench: orbit start: %s\n", err);
+  else {
+    r->t_settle = now() - t0;
+    if (orbit_solve(c, W, x, T, &sol)) fprintf(stderr, "bench: orbit: %s\n", sol.why);
+    else {
+      const double tl = now();
+      if (floquet_compute(c->nd, sol.M, &fl, err, sizeof err)) fprintf(stderr, "bench: orbit: %s\n", err);
+      c->tm.linalg += now() - tl;
+      r->t_total = now() - t0;
+      orbit_measures om;
+      if (orbit_measure(c, sol.x, sol.T, W, &om, NULL, NULL, err, sizeof err) == 0) {
+        r->ok = 1;
+        r->amplitude = om.amplitude_quarter;
+      }
+      r->period = sol.T;
+      r->iters = sol.newton_iters;
+      r->max_multiplier = fl.max_modulus;
+      r->trivial = fl.trivial_distance;
+      r->t_integrate = c->tm.integrate;
+      r->t_sens = c->tm.sensitivities;
+      r->t_linalg = c->tm.linalg;
+    }
+  }
+  floquet_free(&fl);
+  orbit_solution_free(&sol);
+  free(x);
+  orbit_free(c);
+  model_free(m);
+  record("orbit_S1_10ms", 16, "wall_seconds_to_converged_multipliers", r->t_total, "s");
+  record("orbit_S1_10ms", 16, "seconds_settling_start", r->t_settle, "s");
+  record("orbit_S1_10ms", 16, "seconds_plain_flows", r->t_integrate, "s");
+  record("orbit_S1_10ms", 16, "seconds_sensitivity_flows", r->t_sens, "s");
+  record("orbit_S1_10ms", 16, "seconds_linear_algebra", r->t_linalg, "s");
+  record("orbit_S1_10ms", 16, "newton_iterations", r->iters, "-");
+  record("orbit_S1_10ms", 16, "amplitude_quarter", r->amplitude, "m");
+  record("orbit_S1_10ms", 16, "trivial_multiplier_distance", r->trivial, "-");
+  dyn_case dc;
+  dyn_result dr;
+  if (dyn_case_init(&dc, root, 16, W) == 0) {
+    dyn_case_run(&dc, &dyn_ida, 0.0, DYN_DURATION, 0, &dr);
+    r->t_run600 = dr.stats.wall_time;
+    record("orbit_S1_10ms", 16, "run_600s_wall_seconds", r->t_run600, "s");
+    record("orbit_S1_10ms", 16, "orbit_over_run_600s", r->t_total / r->t_run600, "-");
+  }
+  dyn_case_free(&dc);
+  fprintf(stderr, "bench: orbit S1 10 m/s: %.2f s (settle %.2f, flows %.2f, sensitivities %.2f, linear algebra "
+          "%.2f); 600 s run %.2f s\n", r->t_total, r->t_settle, r->t_integrate, r->t_sens, r->t_linalg, r->t_run600);
+}
+
 static int want(const char *sel, const char *name)
 {
   if (!sel) return 1;
@@ -540,6 +623,9 @@ int main(int argc, char **argv)
   eig_row er[4];
   memset(er, 0, sizeof er);
   if (want(sel, "eigen")) bench_eigen(root, er);
+  orbit_row orr;
+  memset(&orr, 0, sizeof orr);
+  if (want(sel, "orbit")) bench_orbit(root, &orr);
   record("bench_total", 0, "wall_seconds", now() - t_start, "s");
   fclose(csv);
 
@@ -586,6 +672,12 @@ int main(int argc, char **argv)
              er[k].t_dense, er[k].t_arpack, er[k].sigma_dense, er[k].f_dense, er[k].sigma_arpack, er[k].f_arpack);
     printf("\n");
   }
+  if (want(sel, "orbit"))
+    printf("| S1 orbit, 10 m/s | wall, s | settling start, s | plain flows, s | sensitivity flows, s | linear "
+           "algebra, s | Newton | period, s | amplitude_quarter, m | 600 s run (rtol 1e-6), s | orbit / run |\n"
+           "|---|---|---|---|---|---|---|---|---|---|---|\n| `gallop orbit` defaults | %.3g | %.3g | %.3g | %.3g | "
+           "%.3g | %d | %.6g | %.6g | %.3g | %.1f |\n\n", orr.t_total, orr.t_settle, orr.t_integrate, orr.t_sens,
+           orr.t_linalg, orr.iters, orr.period, orr.amplitude, orr.t_run600, orr.t_total / orr.t_run600);
   printf("bench total: %.0f s\n", now() - t_start);
   return 0;
 }

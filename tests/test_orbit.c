@@ -23,14 +23,13 @@
 #include "test_orbit_util.h"
 #include "test_util.h"
 
-gallop_model *orbit_test_model(int elements, double ratio, double diameter, const char *table)
+void orbit_test_model_file(const char *path, int elements, double ratio, double diameter, const char *table)
 {
   const char *src = "models/verification/den_hartog_taut.cfg";
   FILE *in = fopen(src, "r");
   cr_assert_not_null(in, "cannot read %s", src);
-  char path[256], cwd[1024];
+  char cwd[1024];
   cr_assert_not_null(getcwd(cwd, sizeof cwd));
-  snprintf(path, sizeof path, "/tmp/gallop_test_orbit_%ld_%d.cfg", (long)getpid(), elements);
   FILE *out = fopen(path, "w");
   cr_assert_not_null(out, "cannot write %s", path);
   char line[1024];
@@ -48,7 +47,14 @@ gallop_model *orbit_test_model(int elements, double ratio, double diameter, cons
   }
   fclose(in);
   fclose(out);
-  cr_assert(hits == 5, "den_hartog_taut.cfg changed: edit orbit_test_model()");
+  cr_assert(hits == 5, "den_hartog_taut.cfg changed: edit orbit_test_model_file()");
+}
+
+gallop_model *orbit_test_model(int elements, double ratio, double diameter, const char *table)
+{
+  char path[256];
+  snprintf(path, sizeof path, "/tmp/gallop_test_orbit_%ld_%d.cfg", (long)getpid(), elements);
+  orbit_test_model_file(path, elements, ratio, diameter, table);
   gallop_model *m = tu_read(path);
   remove(path);
   return m;
@@ -334,4 +340,100 @@ Test(orbit, subcritical_branch_turns_at_a_fold, .timeout = 300)
   cr_log_info("Hopf %.5f m/s, fold %.5f m/s at A = %.4f m", Wh, l.W[fold], l.A[fold]);
   orbit_free(c);
   model_free(m);
+}
+
+/* ---- the settling start and the outputs of `gallop orbit` ------------------ */
+
+/* --t-max bounds the settling run of the default start: 2 s (three periods)
+ * at 1.1 W_cr from the 0.01 m seed cannot settle (with the default 3000 s
+ * the same start settles, `periodic`, in the test above). */
+Test(orbit, settling_start_stops_at_t_max, .timeout = 60)
+{
+  gallop_model *m = orbit_test_model(8, 0.05, 0.3, "den_hartog.csv");
+  orbit_options o;
+  orbit_options_default(&o);
+  o.t_max = 2.0;
+  char err[1024] = "";
+  orbit_ctx *c = orbit_create(m, &o, err, sizeof err);
+  cr_assert_not_null(c, "%s", err);
+  double *x = malloc(c->nd * sizeof *x), T = NAN;
+  sweep_state st = SWEEP_PERIODIC;
+  const int rc = orbit_start_settle(c, 12.24, x, &T, &st, err, sizeof err);
+  cr_log_info("t_max 2 s: rc %d, state %s, T %g s (%s)", rc, sweep_state_name(st), T, err);
+  cr_assert_eq(st, SWEEP_NOT_SETTLED, "state %s after a 2 s limit", sweep_state_name(st));
+  free(x);
+  orbit_free(c);
+  model_free(m);
+}
+
+static double summary_value(const char *path, const char *key)
+{
+  FILE *f = fopen(path, "r");
+  cr_assert_not_null(f, "no summary %s", path);
+  char line[512], k[128];
+  double v = NAN, t;
+  while (fgets(line, sizeof line, f))
+    if (sscanf(line, "%127s = %lf", k, &t) == 2 && !strcmp(k, key)) v = t;
+  fclose(f);
+  cr_assert(!isnan(v), "no '%s' in %s", key, path);
+  return v;
+}
+
+/* `gallop orbit --envelope --vtk`: the envelope of the measured period at
+ * the l/4 node has the summary's amplitudes (pp_y / 2, pp_z / 2 are
+ * amplitude_quarter_y, _z of the same samples; the best-fit ellipse's
+ * semi-major axis is close to the orbit's half diameter, amplitude_quarter,
+ * for this thin orbit), and the VTK series has one frame per sample. */
+Test(orbit, cli_envelope_and_vtk_of_one_period, .timeout = 120)
+{
+  char dir[256], cfg[300], cmd[2048], sum[300], env[300];
+  snprintf(dir, sizeof dir, "/tmp/gallop_test_orbit_cli_%ld", (long)getpid());
+  snprintf(cfg, sizeof cfg, "%s.cfg", dir);
+  snprintf(sum, sizeof sum, "%s.txt", dir);
+  snprintf(env, sizeof env, "%s_env.csv", dir);
+  orbit_test_model_file(cfg, 8, 0.05, 0.3, "den_hartog.csv");
+  snprintf(cmd, sizeof cmd, "build/gallop orbit %s --wind 12.24 --samples 64 --envelope %s --vtk %s > %s", cfg, env,
+           dir, sum);
+  cr_assert_eq(system(cmd), 0, "failed: %s", cmd);
+  const double A = summary_value(sum, "amplitude_quarter"), Ay = summary_value(sum, "amplitude_quarter_y");
+  const double Az = summary_value(sum, "amplitude_quarter_z");
+  FILE *f = fopen(env, "r");
+  cr_assert_not_null(f, "no envelope %s", env);
+  char line[1024];
+  cr_assert_not_null(fgets(line, sizeof line, f));
+  cr_assert(!strncmp(line, "node,x0,pp_y,pp_z,mean_y,mean_z,semi_major,semi_minor,tilt_deg", 62), "header %s", line);
+  double x0[64], ppy[64], ppz[64], major[64], xmax = 0.0;
+  int n = 0;
+  while (n < 64 && fgets(line, sizeof line, f)) {
+    int node;
+    double my, mz, minor, tilt;
+    if (line[0] == '#') continue;
+    cr_assert_eq(sscanf(line, "%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &node, &x0[n], &ppy[n], &ppz[n], &my, &mz,
+                        &major[n], &minor, &tilt), 9, "row %s", line);
+    xmax = fmax(xmax, x0[n]);
+    n++;
+  }
+  fclose(f);
+  int q = -1;
+  for (int i = 0; i < n; i++)
+    if (fabs(x0[i] - 0.25 * xmax) < 1e-9 * xmax) q = i;
+  cr_assert(q >= 0, "no node at l/4 in %s", env);
+  cr_log_info("l/4: pp_y/2 %.9g (amplitude_quarter_y %.9g), pp_z/2 %.9g (%.9g), semi-major %.9g (amplitude_quarter "
+              "%.9g)", 0.5 * ppy[q], Ay, 0.5 * ppz[q], Az, major[q], A);
+  cr_assert(fabs(0.5 * ppz[q] - Az) < 1e-6 * Az, "pp_z / 2 %g against amplitude_quarter_z %g", 0.5 * ppz[q], Az);
+  cr_assert(fabs(0.5 * ppy[q] - Ay) < 1e-6 * Az, "pp_y / 2 %g against amplitude_quarter_y %g", 0.5 * ppy[q], Ay);
+  cr_assert(fabs(major[q] - A) < 0.01 * A, "semi-major %g against amplitude_quarter %g", major[q], A);
+  int frames = 0;
+  for (int k = 0; k < 1000; k++) {
+    char p[400];
+    snprintf(p, sizeof p, "%s/orbit_%06d.vtu", dir, k);
+    if (access(p, R_OK)) break;
+    frames++;
+  }
+  char pvd[400];
+  snprintf(pvd, sizeof pvd, "%s/orbit.pvd", dir);
+  cr_assert_eq(access(pvd, R_OK), 0, "no %s", pvd);
+  cr_assert_eq(frames, 65, "%d VTK frames for 64 samples of the period (65 with both ends)", frames);
+  snprintf(cmd, sizeof cmd, "rm -rf %s %s %s %s", dir, cfg, sum, env);
+  if (system(cmd)) {}
 }

@@ -10,6 +10,8 @@
  * elements / 2), the damping ratio, the diameter and the table (a file of
  * models/aero/) replaced. */
 gallop_model *orbit_test_model(int elements, double ratio, double diameter, const char *table);
+/* The same model written to path (for the command-line tests). */
+void orbit_test_model_file(const char *path, int elements, double ratio, double diameter, const char *table);
 
 /* The linear onset speed (tolerance 1e-5 m/s) and its mode's frequency. */
 double orbit_test_onset(gallop_model *m, double *freq_hz);

@@ -36,8 +36,9 @@ typedef struct {
   double *D;
 } branch_run_ctx;
 
-static int row_wrap(void *ctx, double t, const double h[5])
+static int row_wrap(void *ctx, double t, const double h[5], const double *y)
 {
+  (void)y;
   branch_run_ctx *b = ctx;
   return b->row ? b->row(b->ctx, b->index, b->W, t, h) : 0;
 }

@@ -565,7 +565,7 @@ static int period_row(void *ctx, double t, const double *y)
     r->m->min_tension = fmin(r->m->min_tension, cs.min_tension);
   }
   r->ns++;
-  return r->row ? r->row(r->ctx, t, h) : 0;
+  return r->row ? r->row(r->ctx, t, h, y) : 0;
 }
 
 /* One period from x with the IDA driver, nsamp + 1 rows into rec. */

@@ -153,13 +153,14 @@ int orbit_start_mode(orbit_ctx *c, double W, const char *mode, double amp, doubl
  * (dyn_run) at c->o.samples rows: the amplitudes of `gallop sweep`
  * (sweep_orbit_size) at l/4, the same diameter measure at midspan, and the
  * extreme element tensions over the period.  row (may be NULL) is called at
- * every sample with `gallop run`'s history columns. */
+ * every sample with `gallop run`'s history columns h and the full state y
+ * (n: the outputs of `gallop run` that need the whole cable, out_run.h). */
 typedef struct {
   double amplitude_quarter, amplitude_quarter_y, amplitude_quarter_z, amplitude_mid;
   double max_tension, min_tension;   /* N */
 } orbit_measures;
 
-typedef int (*orbit_row_fn)(void *ctx, double t, const double h[5]);
+typedef int (*orbit_row_fn)(void *ctx, double t, const double h[5], const double *y);
 
 int orbit_measure(orbit_ctx *c, const double *x, double T, double W, orbit_measures *m,
                   orbit_row_fn row, void *ctx, char *err, size_t errlen);

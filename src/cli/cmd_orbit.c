@@ -15,6 +15,9 @@
  *   --out FILE          one period, `gallop run`'s columns
  *                       t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg.
  *   --multipliers FILE  index,re,im,modulus (largest modulus first).
+ *   --envelope FILE     per node over the period: `gallop run --envelope`'s
+ *                       ranges and best-fit ellipse (out_run.h, envelope.h).
+ *   --vtk DIR           the period as a ParaView series (vtk_write.h).
  */
 #include <math.h>
 #include <stdio.h>
@@ -25,15 +28,17 @@
 #include "../analysis/onset.h"
 #include "../analysis/orbit_shoot.h"
 #include "cli.h"
+#include "out_run.h"
 
 static const char orbit_usage[] =
   "usage: gallop orbit MODEL --wind W [--perturb MODE:AMP] [--period-guess T]\n"
-  "                    [--out FILE] [--multipliers FILE] [--rtol R] [--atol A]\n"
+  "                    [--out FILE] [--multipliers FILE] [--envelope FILE] [--vtk DIR]\n"
+  "                    [--rtol R] [--atol A]\n"
   "                    [--ftol F] [--max-iters N] [--samples N] [--t-max T]\n"
   "                    [--sens-errcon] [--ice-angle DEG]\n";
 
 typedef struct {
-  const char *model, *out, *mult, *perturb;
+  const char *model, *out, *mult, *perturb, *envelope, *vtk;
   double W, period_guess, ice_angle;
   orbit_options o;
 } orbit_args;
@@ -49,6 +54,8 @@ static int orbit_parse(int argc, char **argv, orbit_args *a)
     if (!strcmp(argv[i], "--out") && val) { a->out = val; i++; }
     else if (!strcmp(argv[i], "--multipliers") && val) { a->mult = val; i++; }
     else if (!strcmp(argv[i], "--perturb") && val) { a->perturb = val; i++; }
+    else if (!strcmp(argv[i], "--envelope") && val) { a->envelope = val; i++; }
+    else if (!strcmp(argv[i], "--vtk") && val) { a->vtk = val; i++; }
     else if (!strcmp(argv[i], "--wind")) { a->W = cli_double("--wind", val); i++; }
     else if (!strcmp(argv[i], "--period-guess")) { a->period_guess = cli_double("--period-guess", val); i++; }
     else if (!strcmp(argv[i], "--rtol")) { a->o.rtol = cli_double("--rtol", val); i++; }
@@ -73,12 +80,18 @@ static int orbit_parse(int argc, char **argv, orbit_args *a)
   return 0;
 }
 
-typedef struct { FILE *f; double T; } out_rows;
+/* The rows of the measured period: --out's history columns, and the whole
+ * cable for --envelope and --vtk (out_run, as `gallop run`). */
+typedef struct { FILE *f; out_run *extra; } out_rows;
 
-static int write_row(void *ctx, double t, const double h[5])
+static int write_row(void *ctx, double t, const double h[5], const double *y)
 {
   out_rows *o = ctx;
-  fprintf(o->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t, h[0], h[1], h[2], h[3], h[4]);
+  if (o->f) fprintf(o->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t, h[0], h[1], h[2], h[3], h[4]);
+  if (o->extra) {
+    out_run_row(o->extra, t, y);
+    if (o->extra->failed) return 1;
+  }
   return 0;
 }
 
@@ -105,6 +118,8 @@ int cmd_orbit(int argc, char **argv)
   floquet_result fl;
   memset(&fl, 0, sizeof fl);
   FILE *fo = NULL, *fm = NULL;
+  out_run extra;
+  int extra_open = 0;
   double *x = malloc((size_t)c->nd * sizeof *x), T = NAN;
   const double t0 = dyn_clock();
   status = 1;
@@ -147,14 +162,21 @@ int cmd_orbit(int argc, char **argv)
     goto done;
   }
   c->tm.linalg += dyn_clock() - tl;
-  out_rows orow = { NULL, sol.T };
+  out_rows orow = { NULL, NULL };
   if (a.out) {
     fo = cli_csv_open(a.out, "t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg", argc, argv);
     if (!fo) goto done;
     orow.f = fo;
   }
+  if (a.envelope || a.vtk) {
+    /* the envelope over the whole period (settle 0) */
+    const out_run_paths xp = { .envelope = a.envelope, .vtk = a.vtk, .settle = 0.0 };
+    extra_open = 1;
+    if (out_run_open_as(&extra, "orbit", c->s, a.W, sol.T, &xp, argc, argv)) goto done;
+    orow.extra = &extra;
+  }
   orbit_measures om;
-  if (orbit_measure(c, sol.x, sol.T, a.W, &om, fo ? write_row : NULL, &orow, err, sizeof err)) {
+  if (orbit_measure(c, sol.x, sol.T, a.W, &om, fo || orow.extra ? write_row : NULL, &orow, err, sizeof err)) {
     fprintf(stderr, "gallop orbit: measuring the period: %s\n", err);
     goto done;
   }
@@ -186,6 +208,7 @@ int cmd_orbit(int argc, char **argv)
   printf("wall_time = %.3f s\n", dyn_clock() - t0);
   status = 0;
 done:
+  if (extra_open && out_run_close(&extra, NULL)) status = 1;
   if (fo && fclose(fo)) status = 1;
   if (fm && fclose(fm)) status = 1;
   floquet_free(&fl);

@@ -28,7 +28,14 @@ static FILE *fields_open(const char *path, const gallop_system *s, int argc, cha
 int out_run_open(out_run *o, gallop_system *s, double W, double duration, const out_run_paths *paths,
                  int argc, char **argv)
 {
+  return out_run_open_as(o, "run", s, W, duration, paths, argc, argv);
+}
+
+int out_run_open_as(out_run *o, const char *cmd, gallop_system *s, double W, double duration,
+                    const out_run_paths *paths, int argc, char **argv)
+{
   memset(o, 0, sizeof *o);
+  o->cmd = cmd;
   o->s = s;
   o->W = W;
   o->paths = *paths;
@@ -36,7 +43,8 @@ int out_run_open(out_run *o, gallop_system *s, double W, double duration, const 
   o->argv = argv;
   o->settle = isnan(paths->settle) ? 0.5 * duration : paths->settle;
   if (paths->envelope && o->settle > duration) {
-    fprintf(stderr, "gallop run: --settle %g s is after the end of the run (--duration %g s)\n", o->settle, duration);
+    fprintf(stderr, "gallop %s: --settle %g s is after the end of the run (--duration %g s)\n", cmd, o->settle,
+            duration);
     o->paths.envelope = NULL;   /* nothing to report at the close */
     return 1;
   }
@@ -54,14 +62,14 @@ int out_run_open(out_run *o, gallop_system *s, double W, double duration, const 
   if (paths->fields && !(o->fields = fields_open(paths->fields, s, argc, argv))) return 1;
   if (paths->vtk) {
     char err[512];
-    if (vtk_series_open(&o->vtk, paths->vtk, "run", s, err, sizeof err)) {
-      fprintf(stderr, "gallop run: %s\n", err);
+    if (vtk_series_open(&o->vtk, paths->vtk, cmd, s, err, sizeof err)) {
+      fprintf(stderr, "gallop %s: %s\n", cmd, err);
       return 1;
     }
   }
   return 0;
 oom:
-  fprintf(stderr, "gallop run: out of memory for the outputs\n");
+  fprintf(stderr, "gallop %s: out of memory for the outputs\n", cmd);
   return 1;
 }
 
@@ -98,7 +106,7 @@ void out_run_row(out_run *o, double t, const double *y)
   if (o->vtk.pvd && !o->failed) {
     char err[512];
     if (vtk_series_frame(&o->vtk, t, y, y + s->nq, err, sizeof err)) {
-      fprintf(stderr, "gallop run: %s\n", err);
+      fprintf(stderr, "gallop %s: %s\n", o->cmd, err);
       o->failed = 1;
     }
   }
@@ -121,15 +129,17 @@ static int envelope_write(out_run *o)
 int out_run_close(out_run *o, FILE *f)
 {
   int rc = o->failed;
-  out_peaks_print(f, "", &o->rx, &o->pk);
+  if (f) out_peaks_print(f, "", &o->rx, &o->pk);
   if (o->paths.envelope) {
     if (o->env.count == 0) {
-      fprintf(stderr, "gallop run: no output time at or after the envelope's start %.6g s: %s not written\n",
-              o->settle, o->paths.envelope);
+      fprintf(stderr, "gallop %s: no output time at or after the envelope's start %.6g s: %s not written\n",
+              o->cmd, o->settle, o->paths.envelope);
       rc = 1;
     } else {
-      fprintf(f, "envelope_window = %.6g s to the end, %ld samples\n", o->settle, o->env.count);
-      out_peaks_print(f, "settled_", &o->rx, &o->pk_settled);
+      if (f) {
+        fprintf(f, "envelope_window = %.6g s to the end, %ld samples\n", o->settle, o->env.count);
+        out_peaks_print(f, "settled_", &o->rx, &o->pk_settled);
+      }
       rc |= envelope_write(o);
     }
   }

@@ -28,6 +28,7 @@ typedef struct {
 
 typedef struct {
   gallop_system *s;
+  const char *cmd;             /* the command in messages: "run", "orbit" */
   double W, settle;
   out_run_paths paths;
   int argc;
@@ -44,9 +45,14 @@ typedef struct {
 /* Open what paths asks for.  0, or 1 with a message on stderr. */
 int out_run_open(out_run *o, gallop_system *s, double W, double duration, const out_run_paths *paths,
                  int argc, char **argv);
+/* The same with the command named in messages and in the VTK series' file
+ * names (out_run_open: "run"). */
+int out_run_open_as(out_run *o, const char *cmd, gallop_system *s, double W, double duration,
+                    const out_run_paths *paths, int argc, char **argv);
 /* One output time. */
 void out_run_row(out_run *o, double t, const double *y);
-/* Summary lines on f, the envelope file, and close everything: 0, or 1 if a
+/* Summary lines on f (NULL: none, for a caller with its own summary, e.g.
+ * `gallop orbit`), the envelope file, and close everything: 0, or 1 if a
  * file could not be written. */
 int out_run_close(out_run *o, FILE *f);
 
