@@ -15,7 +15,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 GALLOP=${GALLOP:-build/gallop}
-out=${1:-results}
+out=${1:-${PAPER_OUT:-out/paper}}
 REF_N=${REF_N:-512}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT

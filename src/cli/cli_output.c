@@ -22,10 +22,8 @@
 #include <signal.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <time.h>
 #include <unistd.h>
 
-#include <sundials/sundials_version.h>
 
 /* ------------------------------------------------------------------ writes */
 
@@ -74,16 +72,13 @@ static int write_meta(FILE *f, const char *path, int argc, char **argv)
     fprintf(stderr, "gallop: cannot write %s: %s\n", meta, strerror(errno));
     return -1;
   }
-  char ver[64] = "?";
-  SUNDIALSGetVersion(ver, sizeof ver);
-  time_t now = time(NULL);
-  char when[64];
-  strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", gmtime(&now));
-  fprintf(g, "file = %s\ncommand =", path);
-  for (int i = 0; i < argc; i++) fprintf(g, " %s", argv[i]);
+  /* "gallop", not argv[0]: where the binary lives is not part of the run;
+   * no time stamp: the same run writes the same file (cli_version.c) */
+  fprintf(g, "file = %s\ncommand = gallop", path);
+  for (int i = 1; i < argc; i++) fprintf(g, " %s", argv[i]);
   fprintf(g, "\n");
   cli_write_overrides(g);
-  fprintf(g, "written = %s\nsundials = %s\n", when, ver);
+  cli_versions(g);
   errno = 0;
   const int bad = ferror(g) | fflush(g);
   const int e = errno;

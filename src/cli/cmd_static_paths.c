@@ -16,9 +16,8 @@
 typedef struct {
   FILE *f;
   int node;
-  int progress;
-  double stop;
-  int total;
+  double start, stop;
+  progress pr;
   int write_failed;     /* the CSV could not be written: stop        */
   double last;          /* W of the last row written                 */
 } range_writer;
@@ -35,8 +34,9 @@ static int write_range_point(gallop_system *s, const double *q, const cont_point
   /* what is computed stays on disk if a later point fails */
   if (cli_flush(w->f)) return w->write_failed = 1;
   w->last = pt->mu;
-  if (pt->fold) fprintf(stderr, "gallop static: fold passed between the previous point and W = %g m/s\n", pt->mu);
-  if (w->progress) fprintf(stderr, "\rcontinuation: W = %7.3f m/s (%d points)", pt->mu, pt->index + 1);
+  if (pt->fold) progress_note(&w->pr, "gallop static: fold passed between the previous point and W = %g m/s\n", pt->mu);
+  progress_update(&w->pr, w->stop != w->start ? (pt->mu - w->start) / (w->stop - w->start) : 1.0,
+                  "continuation W = %.3f m/s (%d points)", pt->mu, pt->index + 1);
   return cli_interrupted() ? 1 : 0;   /* a signal: stop after this row */
 }
 
@@ -52,7 +52,8 @@ int static_wind_range(gallop_system *s, double a, double b, double step, cont_me
   o.start = a;
   o.stop = b;
   o.step = step;
-  range_writer w = { f, cable_midspan_node(s->model), cli_progress_enabled(), b, 0, 0, NAN };
+  range_writer w = { .f = f, .node = cable_midspan_node(s->model), .start = a, .stop = b, .last = NAN };
+  progress_start(&w.pr, "gallop static", 1.0);
   double *q = calloc((size_t)s->nq, sizeof *q);
   cont_result res;
   memset(&res, 0, sizeof res);
@@ -60,7 +61,7 @@ int static_wind_range(gallop_system *s, double a, double b, double step, cont_me
   cli_signals_install();
   int rc = cont_initial_state(s, q, &o, &res);
   if (rc == 0) rc = continuation_run(s, q, &o, write_range_point, &w, &res);
-  if (w.progress) fputc('\n', stderr);
+  progress_end(&w.pr);
   if (cli_close(f)) w.write_failed = 1;
   if (w.write_failed) printf("completed = no (writing %s failed)\n", out);
   else if (!rc && cli_interrupted())
