@@ -15,6 +15,9 @@
  *   --out FILE          one period, `gallop run`'s columns
  *                       t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg.
  *   --multipliers FILE  index,re,im,modulus (largest modulus first).
+ *   --envelope FILE     per node over the period: `gallop run --envelope`'s
+ *                       ranges and best-fit ellipse (out_run.h, envelope.h).
+ *   --vtk DIR           the period as a ParaView series (vtk_write.h).
  */
 #include <math.h>
 #include <stddef.h>
@@ -26,9 +29,10 @@
 #include "analysis/onset.h"
 #include "analysis/orbit_shoot.h"
 #include "cli.h"
+#include "out_run.h"
 
 typedef struct {
-  const char *out, *mult, *perturb;
+  const char *out, *mult, *perturb, *envelope, *vtk;
   double W, period_guess;
   int sens_errcon;
   orbit_options o;
@@ -45,6 +49,9 @@ static const cli_option orbit_opts[] = {
     "one period, run's columns t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg" },
   { "--multipliers", "FILE", CLI_STRING, offsetof(orbit_args, mult), CLI_OUTPUT,
     "the Floquet multipliers index,re,im,modulus (largest modulus first)" },
+  { "--envelope", "FILE", CLI_STRING, offsetof(orbit_args, envelope), CLI_OUTPUT,
+    "per node over the period: run's envelope columns (ranges, best-fit ellipse)" },
+  { "--vtk", "DIR", CLI_STRING, offsetof(orbit_args, vtk), CLI_OUTDIR, "ParaView series DIR/orbit.pvd, one frame per sample" },
   { "--rtol", "R", CLI_DOUBLE, offsetof(orbit_args, o.rtol), CLI_POSITIVE, "IDAS relative tolerance" },
   { "--atol", "A", CLI_DOUBLE, offsetof(orbit_args, o.atol), CLI_POSITIVE, "IDAS absolute tolerance" },
   { "--ftol", "F", CLI_DOUBLE, offsetof(orbit_args, o.ftol), CLI_POSITIVE, "Newton tolerance on the shooting residual" },
@@ -73,12 +80,18 @@ static int orbit_parse(int argc, char **argv, orbit_args *a, const char **model)
   return 0;
 }
 
-typedef struct { FILE *f; double T; } out_rows;
+/* The rows of the measured period: --out's history columns, and the whole
+ * cable for --envelope and --vtk (out_run, as `gallop run`). */
+typedef struct { FILE *f; out_run *extra; } out_rows;
 
-static int write_row(void *ctx, double t, const double h[5])
+static int write_row(void *ctx, double t, const double h[5], const double *y)
 {
   out_rows *o = ctx;
-  fprintf(o->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t, h[0], h[1], h[2], h[3], h[4]);
+  if (o->f) fprintf(o->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t, h[0], h[1], h[2], h[3], h[4]);
+  if (o->extra) {
+    out_run_row(o->extra, t, y);
+    if (o->extra->failed) return 1;
+  }
   return 0;
 }
 
@@ -105,6 +118,8 @@ static int cmd_orbit(int argc, char **argv)
   floquet_result fl;
   memset(&fl, 0, sizeof fl);
   FILE *fo = NULL, *fm = NULL;
+  out_run extra;
+  int extra_open = 0;
   double *x = malloc((size_t)c->nd * sizeof *x), T = NAN;
   const double t0 = dyn_clock();
   status = 1;
@@ -146,14 +161,21 @@ static int cmd_orbit(int argc, char **argv)
     goto done;
   }
   c->tm.linalg += dyn_clock() - tl;
-  out_rows orow = { NULL, sol.T };
+  out_rows orow = { NULL, NULL };
   if (a.out) {
     fo = cli_csv_open(a.out, "t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg", argc, argv);
     if (!fo) goto done;
     orow.f = fo;
   }
+  if (a.envelope || a.vtk) {
+    /* the envelope over the whole period (settle 0) */
+    const out_run_paths xp = { .envelope = a.envelope, .vtk = a.vtk, .settle = 0.0 };
+    extra_open = 1;
+    if (out_run_open_as(&extra, "orbit", c->s, a.W, sol.T, &xp, argc, argv)) goto done;
+    orow.extra = &extra;
+  }
   orbit_measures om;
-  if (orbit_measure(c, sol.x, sol.T, a.W, &om, fo ? write_row : NULL, &orow, err, sizeof err)) {
+  if (orbit_measure(c, sol.x, sol.T, a.W, &om, fo || orow.extra ? write_row : NULL, &orow, err, sizeof err)) {
     fprintf(stderr, "gallop orbit: measuring the period: %s\n", err);
     goto done;
   }
@@ -185,6 +207,7 @@ static int cmd_orbit(int argc, char **argv)
   printf("wall_time = %.3f s\n", dyn_clock() - t0);
   status = 0;
 done:
+  if (extra_open && out_run_close(&extra, NULL)) status = 1;
   if (fo && fclose(fo)) status = 1;
   if (fm && fclose(fm)) status = 1;
   floquet_free(&fl);
