@@ -4,7 +4,6 @@
 #include "test_util.h"
 
 #include <criterion/criterion.h>
-#include <libconfig.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -70,55 +69,20 @@ double tu_rand(unsigned long *state)
   return (double)(*state >> 11) * (1.0 / 9007199254740992.0) - 0.5;
 }
 
-/* Sets "group.key" (creating the group) to a value written as in a model
- * file: "..." a string, a number with '.', 'e' or 'E' a float, else an int. */
-static void set_value(config_t *cf, const char *dotted, const char *value)
-{
-  char buf[256];
-  snprintf(buf, sizeof buf, "%s", dotted);
-  config_setting_t *g = config_root_setting(cf);
-  char *part = buf, *dot;
-  while ((dot = strchr(part, '.'))) {
-    *dot = '\0';
-    config_setting_t *c = config_setting_get_member(g, part);
-    if (!c) c = config_setting_add(g, part, CONFIG_TYPE_GROUP);
-    cr_assert_not_null(c, "variant: cannot make group %s", part);
-    g = c;
-    part = dot + 1;
-  }
-  config_setting_remove(g, part);
-  config_setting_t *v;
-  if (value[0] == '"') {
-    v = config_setting_add(g, part, CONFIG_TYPE_STRING);
-    char str[128];
-    snprintf(str, sizeof str, "%s", value + 1);
-    str[strcspn(str, "\"")] = '\0';
-    config_setting_set_string(v, str);
-  } else if (strpbrk(value, ".eE")) {
-    v = config_setting_add(g, part, CONFIG_TYPE_FLOAT);
-    config_setting_set_float(v, atof(value));
-  } else {
-    v = config_setting_add(g, part, CONFIG_TYPE_INT);
-    config_setting_set_int(v, atoi(value));
-  }
-}
-
+/* The variant is the model read with the overrides "key=value" (model_set.h),
+ * the mechanism of --set: the same validation, and no file written. */
 gallop_model *tu_try_variant(const char *path, int n, const char *const *kv, char *err, size_t errlen)
 {
-  static int counter;
-  config_t cf;
-  config_init(&cf);
-  cr_assert(config_read_file(&cf, path), "variant: %s: %s", path, config_error_text(&cf));
-  for (int i = 0; i < n; i++) set_value(&cf, kv[2 * i], kv[2 * i + 1]);
-  /* beside the original, so that its relative paths (the aero table) hold */
-  char out[1024];
-  const char *slash = strrchr(path, '/');
-  const int dir = slash ? (int)(slash - path + 1) : 0;
-  snprintf(out, sizeof out, "%.*s.variant_%ld_%d.cfg", dir, path, (long)getpid(), counter++);
-  cr_assert(config_write_file(&cf, out), "variant: cannot write %s", out);
-  config_destroy(&cf);
-  gallop_model *m = model_read(out, err, errlen);
-  unlink(out);
+  char(*buf)[256] = malloc((size_t)(n > 0 ? n : 1) * sizeof *buf);
+  const char **sets = malloc((size_t)(n > 0 ? n : 1) * sizeof *sets);
+  cr_assert(buf && sets);
+  for (int i = 0; i < n; i++) {
+    snprintf(buf[i], sizeof buf[i], "%s=%s", kv[2 * i], kv[2 * i + 1]);
+    sets[i] = buf[i];
+  }
+  gallop_model *m = model_read_set(path, sets, n, err, errlen);
+  free(sets);
+  free(buf);
   return m;
 }
 
