@@ -39,6 +39,10 @@
 
 #include "sweep.h"
 
+/* Largest distance of the trivial Floquet multiplier from 1 on a converged
+ * orbit (S1 at default tolerances: 3.5e-6; the Den Hartog tests: 1e-10). */
+#define ORBIT_TRIVIAL_MAX 1e-4
+
 typedef struct {
   double rtol, atol;        /* IDAS tolerances, state and sensitivities (1e-9, 1e-11) */
   double ftol;              /* Newton: scaled residual (1e-6: relative to the

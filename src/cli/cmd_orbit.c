@@ -161,6 +161,19 @@ static int cmd_orbit(int argc, char **argv)
     goto done;
   }
   c->tm.linalg += dyn_clock() - tl;
+  /* The time shift along the orbit is a multiplier at exactly 1: far from
+   * it, Newton stopped on something else (a state near the equilibrium,
+   * where any T nearly solves the equations), not on a cycle. */
+  if (!(fl.trivial_distance <= ORBIT_TRIVIAL_MAX)) {
+    fprintf(stderr, "gallop orbit: Newton (W = %g m/s) stopped where the trivial Floquet multiplier is %.3g from 1 "
+            "(at most %g on a periodic orbit): not a cycle; start nearer the orbit or tighten --ftol/--rtol\n",
+            a.W, fl.trivial_distance, ORBIT_TRIVIAL_MAX);
+    printf("converged = no\n");
+    printf("trivial_multiplier = %.3e\n", fl.trivial_distance);
+    printf("newton_iterations = %d\n", sol.newton_iters);
+    printf("residual = %.3e\n", sol.residual);
+    goto done;
+  }
   out_rows orow = { NULL, NULL };
   if (a.out) {
     fo = cli_csv_open(a.out, "t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg", argc, argv);
