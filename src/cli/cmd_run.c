@@ -38,29 +38,30 @@
 
 typedef struct {
   const char *out, *integrator, *perturb, *stations;
-  double W, J, duration, rtol, atol, output_step, max_step;
-  int max_steps, max_order;
+  double W, J;
+  int max_steps; /* o.max_steps is a long */
   out_run_paths xp;
+  dyn_options o; /* the table writes into the integrator's options */
 } run_args;
 
 static const cli_option run_opts[] = {
   { "--wind", "W", CLI_DOUBLE, offsetof(run_args, W), CLI_WIND, "wind speed, m/s (default: the model's wind.speed)" },
-  { "--duration", "T", CLI_DOUBLE, offsetof(run_args, duration), CLI_POSITIVE, "simulated time, s (required)" },
+  { "--duration", "T", CLI_DOUBLE, offsetof(run_args, o.duration), CLI_POSITIVE, "simulated time, s (required)" },
   { "--out", "FILE", CLI_STRING, offsetof(run_args, out), CLI_OUTPUT,
     "CSV t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg (required)" },
   { "--integrator", "NAME", CLI_STRING, offsetof(run_args, integrator), 0,
     "ida (default; DAE or ODE), cvode, arkode (ODE only: need rotary inertia)" },
-  { "--rtol", "R", CLI_DOUBLE, offsetof(run_args, rtol), 0, "relative tolerance (default 1e-6)" },
-  { "--atol", "A", CLI_DOUBLE, offsetof(run_args, atol), 0, "absolute tolerance, every component (default 1e-8)" },
-  { "--output-step", "DT", CLI_DOUBLE, offsetof(run_args, output_step), CLI_POSITIVE, "s between rows (default 0.05)" },
+  { "--rtol", "R", CLI_DOUBLE, offsetof(run_args, o.rtol), 0, "relative tolerance (default 1e-6)" },
+  { "--atol", "A", CLI_DOUBLE, offsetof(run_args, o.atol), 0, "absolute tolerance, every component (default 1e-8)" },
+  { "--output-step", "DT", CLI_DOUBLE, offsetof(run_args, o.output_step), CLI_POSITIVE, "s between rows (default 0.05)" },
   { "--perturb", "MODE:AMP", CLI_STRING, offsetof(run_args, perturb), 0,
     "start displaced along a mode, AMP m at its largest translation\n(default: the least stable mode, 0.01)" },
   { "--rotary-inertia", "J", CLI_DOUBLE, offsetof(run_args, J), 0,
     "kg m^2/m, overrides section.rotary_inertia (J > 0: the ODE form)" },
-  { "--max-step", "H", CLI_DOUBLE, offsetof(run_args, max_step), 0, "largest internal step, s (default no limit)" },
+  { "--max-step", "H", CLI_DOUBLE, offsetof(run_args, o.max_step), 0, "largest internal step, s (default no limit)" },
   { "--max-steps", "N", CLI_INT, offsetof(run_args, max_steps), 0,
     "internal steps allowed per output step (default 100000)" },
-  { "--max-order", "K", CLI_INT, offsetof(run_args, max_order), 0, "BDF order limit of ida and cvode (default 5)" },
+  { "--max-order", "K", CLI_INT, offsetof(run_args, o.max_order), 0, "BDF order limit of ida and cvode (default 5)" },
   { "--stations", "X1,X2,...", CLI_STRING, offsetof(run_args, stations), 0,
     "the CSV at these points, m along the span, instead of l/4, l/2:\nt,y_X,z_X,twist_X_deg,..." },
   { "--forces", "FILE", CLI_STRING, offsetof(run_args, xp.forces), CLI_OUTPUT,
@@ -107,22 +108,20 @@ static int run_row(void *ctx, double t, const double *y)
 
 static int cmd_run(int argc, char **argv)
 {
-  dyn_options o;
-  dyn_options_default(&o);
-  run_args a = { NULL, "ida", NULL, NULL, NAN, NAN, NAN, o.rtol, o.atol, o.output_step, o.max_step,
-                 (int)o.max_steps, o.max_order, { NULL, NULL, NULL, NULL, NAN } };
+  run_args a;
+  memset(&a, 0, sizeof a);
+  a.integrator = "ida";
+  a.W = a.J = a.xp.settle = NAN;
+  dyn_options_default(&a.o);
+  a.o.duration = NAN;
+  a.max_steps = (int)a.o.max_steps;
   const char *model_path;
   CLI_PARSE(&cli_cmd_run, argc, argv, &a, &model_path);
   const char *out = a.out, *integrator = a.integrator, *perturb = a.perturb, *stations = a.stations;
   out_run_paths xp = a.xp;
   double W = a.W, J = a.J;
-  o.duration = a.duration;
-  o.rtol = a.rtol;
-  o.atol = a.atol;
-  o.output_step = a.output_step;
-  o.max_step = a.max_step;
+  dyn_options o = a.o;
   o.max_steps = a.max_steps;
-  o.max_order = a.max_order;
   if (cli_require(&cli_cmd_run, "--duration", isnan(o.duration) ? NULL : &o.duration) ||
       cli_require(&cli_cmd_run, "--out", out))
     return 2;

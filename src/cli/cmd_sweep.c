@@ -28,8 +28,7 @@
 typedef struct {
   const char *out, *traj, *direction;
   cli_range range;
-  double t_max, tol, rest_amplitude, seed_amplitude, output_step, rtol, atol;
-  int cycles;
+  sweep_options o; /* the table writes into the sweep's options */
 } sweep_args;
 
 static const cli_option sweep_opts[] = {
@@ -41,15 +40,15 @@ static const cli_option sweep_opts[] = {
     "amplitude_quarter_z,period,state (required)" },
   { "--trajectory", "FILE", CLI_STRING, offsetof(sweep_args, traj), CLI_OUTPUT,
     "the last cycles of the l/4 orbit at each speed" },
-  { "--t-max", "T", CLI_DOUBLE, offsetof(sweep_args, t_max), 0, "time limit per speed, s (default 3000)" },
-  { "--cycles", "N", CLI_INT, offsetof(sweep_args, cycles), CLI_POSITIVE, "settled: amplitude change <= --tol over N cycles (5)" },
-  { "--tol", "R", CLI_DOUBLE, offsetof(sweep_args, tol), 0, "relative amplitude change called settled (2e-3)" },
-  { "--rest-amplitude", "A", CLI_DOUBLE, offsetof(sweep_args, rest_amplitude), 0, "rest below A, m (1e-4)" },
-  { "--seed-amplitude", "A", CLI_DOUBLE, offsetof(sweep_args, seed_amplitude), 0,
+  { "--t-max", "T", CLI_DOUBLE, offsetof(sweep_args, o.t_max), 0, "time limit per speed, s (default 3000)" },
+  { "--cycles", "N", CLI_INT, offsetof(sweep_args, o.cycles), CLI_POSITIVE, "settled: amplitude change <= --tol over N cycles (5)" },
+  { "--tol", "R", CLI_DOUBLE, offsetof(sweep_args, o.tol), 0, "relative amplitude change called settled (2e-3)" },
+  { "--rest-amplitude", "A", CLI_DOUBLE, offsetof(sweep_args, o.rest_amplitude), 0, "rest below A, m (1e-4)" },
+  { "--seed-amplitude", "A", CLI_DOUBLE, offsetof(sweep_args, o.seed_amplitude), 0,
     "the seed along the least stable mode, m (0.01)" },
-  { "--output-step", "DT", CLI_DOUBLE, offsetof(sweep_args, output_step), CLI_POSITIVE, "s between samples" },
-  { "--rtol", "R", CLI_DOUBLE, offsetof(sweep_args, rtol), 0, "IDA relative tolerance" },
-  { "--atol", "A", CLI_DOUBLE, offsetof(sweep_args, atol), 0, "IDA absolute tolerance" },
+  { "--output-step", "DT", CLI_DOUBLE, offsetof(sweep_args, o.output_step), CLI_POSITIVE, "s between samples" },
+  { "--rtol", "R", CLI_DOUBLE, offsetof(sweep_args, o.rtol), 0, "IDA relative tolerance" },
+  { "--atol", "A", CLI_DOUBLE, offsetof(sweep_args, o.atol), 0, "IDA absolute tolerance" },
   CLI_END
 };
 
@@ -113,21 +112,15 @@ static void print_summary(const char *dn, const dir_summary *ds)
 
 static int cmd_sweep(int argc, char **argv)
 {
-  sweep_options o;
-  sweep_options_default(&o);
-  sweep_args a = { NULL, NULL, "up", CLI_RANGE_UNSET, o.t_max, o.tol, o.rest_amplitude, o.seed_amplitude, o.output_step,
-                   o.rtol, o.atol, o.cycles };
+  sweep_args a;
+  memset(&a, 0, sizeof a);
+  a.direction = "up";
+  a.range = (cli_range)CLI_RANGE_UNSET;
+  sweep_options_default(&a.o);
   const char *model_path;
   CLI_PARSE(&cli_cmd_sweep, argc, argv, &a, &model_path);
   const char *out = a.out, *traj = a.traj, *direction = a.direction;
-  o.t_max = a.t_max;
-  o.tol = a.tol;
-  o.rest_amplitude = a.rest_amplitude;
-  o.seed_amplitude = a.seed_amplitude;
-  o.output_step = a.output_step;
-  o.rtol = a.rtol;
-  o.atol = a.atol;
-  o.cycles = a.cycles;
+  sweep_options o = a.o;
   if (o.cycles > SWEEP_MAX_CYCLES) {
     fprintf(stderr, "gallop sweep: --cycles must be 1..%d (got %d)\n", SWEEP_MAX_CYCLES, o.cycles);
     return 2;
