@@ -129,8 +129,8 @@ $(TESTBIN): $(TEST_OBJ) $(BUILD)/libgallop.a
 test: deps
 	$(MAKE) --no-print-directory $(GALLOP) $(TESTBIN)
 	$(TESTBIN) --jobs $(JOBS) > $(BUILD)/test_output.txt 2>&1; rc=$$?; cat $(BUILD)/test_output.txt; exit $$rc
-	GALLOP=$(GALLOP) tests/cli/run.sh
-	$(MAKE) --no-print-directory docs
+	GALLOP=$(GALLOP) CLI_NUMBERS=$(BUILD)/cli_numbers.txt tests/cli/run.sh
+	$(if $(filter build,$(BUILD)),$(MAKE) --no-print-directory docs,@echo "docs/verification.md is generated from the gcc build only (make test)")
 
 demo: deps
 	$(MAKE) --no-print-directory $(GALLOP)
