@@ -109,6 +109,13 @@ int cli_mode_amplitude(const char *cmd, const char *arg, char *name, size_t len,
  * exit status (2 for a missing mode name, 1 otherwise) after a message
  * "gallop CMD: ..." on stderr; cli_start_free releases what was made either
  * way. */
+/* What run and compare read before they start: the --perturb MODE:AMP
+ * (mode_name, len bytes, "" and 0.01 m by default), the model, and the wind
+ * speed and rotary inertia, NAN taking the model's values.  The model, or
+ * NULL with *status 2 (a usage error, reported) or 1 (the model's message). */
+gallop_model *cli_read_run_case(const char *cmd, const char *model_path, const char *perturb, char *mode_name,
+                                size_t len, double *amp, double *W, double *J, int *status);
+
 typedef struct {
   stability_ctx *c;
   double *dq, *qd;

@@ -315,3 +315,26 @@ void cli_start_free(cli_start *st)
   stability_free(st->c);
   memset(st, 0, sizeof *st);
 }
+
+gallop_model *cli_read_run_case(const char *cmd, const char *model_path, const char *perturb, char *mode_name,
+                                size_t len, double *amp, double *W, double *J, int *status)
+{
+  mode_name[0] = '\0';
+  *amp = 0.01;
+  *status = 2;
+  if (perturb && cli_mode_amplitude(cmd, perturb, mode_name, len, amp)) return NULL;
+  *status = 1;
+  gallop_model *m = cli_read_model(model_path);
+  if (!m) return NULL;
+  if (isnan(*W)) *W = m->wind_speed;
+  if (isnan(*J)) *J = m->rotary_inertia;
+  if (*J < 0.0) {
+    fprintf(stderr, "gallop %s: --rotary-inertia must be >= 0\n", cmd);
+    model_free(m);
+    *status = 2;
+    return NULL;
+  }
+  *status = 0;
+  return m;
+}
+

@@ -199,14 +199,11 @@ static int cmd_compare(int argc, char **argv)
       Ts[nT++] = T;
     }
   }
-  char mode_name[64] = "";
-  double amp = 0.01;
-  if (perturb && cli_mode_amplitude("compare", perturb, mode_name, sizeof mode_name, &amp)) return 2;
-
-  gallop_model *m = cli_read_model(model_path);
-  if (!m) return 1;
-  if (isnan(W)) W = m->wind_speed;
-  if (isnan(J)) J = m->rotary_inertia;
+  char mode_name[64];
+  double amp;
+  int rc_case;
+  gallop_model *m = cli_read_run_case("compare", model_path, perturb, mode_name, sizeof mode_name, &amp, &W, &J, &rc_case);
+  if (!m) return rc_case;
   int status = 0;
   qhist ref = { 0 }, h = { 0 };
   FILE *f = NULL;

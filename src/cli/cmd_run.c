@@ -136,15 +136,11 @@ static int cmd_run(int argc, char **argv)
   }
   const dyn_integrator_type *T = dyn_integrator_find(integrator);
   if (!T) { fprintf(stderr, "gallop run: unknown integrator '%s' (ida, cvode, arkode)\n", integrator); return 2; }
-  char mode_name[64] = "";
-  double amp = 0.01;
-  if (perturb && cli_mode_amplitude("run", perturb, mode_name, sizeof mode_name, &amp)) return 2;
-
-  gallop_model *m = cli_read_model(model_path);
-  if (!m) return 1;
-  if (isnan(W)) W = m->wind_speed;
-  if (isnan(J)) J = m->rotary_inertia;
-  if (J < 0.0) { fprintf(stderr, "gallop run: --rotary-inertia must be >= 0\n"); model_free(m); return 2; }
+  char mode_name[64];
+  double amp;
+  int rc_case;
+  gallop_model *m = cli_read_run_case("run", model_path, perturb, mode_name, sizeof mode_name, &amp, &W, &J, &rc_case);
+  if (!m) return rc_case;
   char err[1024];
   int status = 0;
   dyn_problem p;
