@@ -4,7 +4,7 @@
 #              N `check` cases (the cheapest command: read the model, print)
 #              against the same N commands started by the shell, and the
 #              bare start of the binary (`gallop help`)
-#   scaling    a subset of the onset map (S3, e = 1.68 mm, 8 ice angles) on
+#   scaling    a subset of the onset map (S3, e = 1.68 mm, ice angles every STEP degrees, default 15: 24 cases) on
 #              1 rank and on RANKS (default 2) MPI ranks, in the same run:
 #              wall time, cases per second, parallel efficiency
 #              T1 / (RANKS * T_RANKS), the slots' utilization (sum of the
@@ -15,6 +15,7 @@ cd "$(dirname "$0")/.."
 GALLOP=${GALLOP:-build/gallop}
 RANKS=${RANKS:-2}
 N=${STUDY_BENCH_N:-100}
+STEP=${STUDY_BENCH_STEP:-15}   # ice-angle step of the map subset: 360/STEP cases
 tmp=$(mktemp -d /tmp/gallop_study_bench.XXXXXX)
 trap 'rm -rf "$tmp"' EXIT
 out=bench/study_results.csv
@@ -39,7 +40,7 @@ if command -v mpirun > /dev/null && ldd "$GALLOP" | grep -q libmpi; then
 model = "$PWD/models/benchmark/S3.cfg"; analysis = "onset";
 options = { wind_range = "0:30"; };
 parameters = ( { key = "ice.eccentricity"; values = [0.00168]; },
-               { key = "ice.angle"; range = "0:315:45"; } );
+               { key = "ice.angle"; range = "0:$((360 - STEP)):$STEP"; } );
 CFG
   mpi=(mpirun)
   [ "$(id -u)" -eq 0 ] && mpi+=(--allow-run-as-root)
