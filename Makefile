@@ -160,6 +160,7 @@ bench: deps
 	else echo "bench: no optimized SUNDIALS (make sundials-opt): packaged library only"; fi
 	$(MAKE) --no-print-directory $(GALLOP)
 	GALLOP=$(GALLOP) bench/study.sh
+	GALLOP=$(GALLOP) bench/branch.sh
 
 $(BENCHBINOPT): bench/bench.c $(BUILD)/libgallop.a
 	$(CC) -I$(SUNOPT)/include $(CFLAGS) -o $@ $^ -L$(SUNOPT)/lib -Wl,-rpath,$(SUNOPT)/lib $(LDLIBS)
@@ -275,6 +276,7 @@ fuzz: fuzz-replay
 test-scripts: deps
 	$(MAKE) --no-print-directory $(GALLOP)
 	tests/scripts/check_jacobian.sh $(GALLOP)
+	tests/scripts/check_orbit_sweep.sh $(GALLOP)
 
 # One short run under reference LAPACK and OpenBLAS (tests/scripts/repro_lapack.sh).
 # OpenBLAS is the installed $(OPENBLAS_DEB) if there is one, else that Debian

@@ -2,6 +2,9 @@
 # speed, from `gallop sweep` up (filled) and back down (open), and the l/4
 # orbits in the y-z plane at a few speeds.  Rows at rest are drawn at their
 # (tiny) measured amplitude.  Data: results/fig4_*.csv, *_traj.csv.
+# Over the sweeps, the branches of periodic orbits on the recommended mesh
+# (gallop branch, scripts/fig4_branches.sh: fig4_branch_*.csv): stable solid,
+# unstable dashed, special points marked; a missing branch file is skipped.
 set terminal pngcairo size 1300,560 font ",11"
 set output "fig4_galloping_amplitude.png"
 set datafile separator ","
@@ -14,6 +17,11 @@ set title "(a) settled amplitude against W"
 set xrange [0:25]
 set yrange [0:*]
 sel(d) = "< awk -F, 'NR > 1 && $2 == \"".d."\"' "
+# A branch's stable (s = "yes") or unstable ("no") rows, a blank line (a break
+# of the curve) for the others; the special rows belong to both sides.
+BRANCHES = "S1_graded24_hopf S1_graded24_large_down S1_graded24_large_up"
+br(b, s) = "< awk -F, 'FNR > 1 { if ($9 == \"".s."\" || $11 != \"\") print; else print \"\" }' fig4_branch_".b.".csv 2>/dev/null"
+special(k) = "< awk -F, 'FNR > 1 && $11 == \"".k."\"' fig4_branch_*.csv 2>/dev/null"
 plot sel("up")."fig4_S1.csv" u 1:3 w lp pt 7 lc rgb "#1f77b4" t "S1 (e = 0) up", \
      sel("down")."fig4_S1.csv" u 1:3 w lp pt 6 dt 2 lc rgb "#1f77b4" t "S1 down", \
      sel("up")."fig4_S1_graded24.csv" u 1:3 w lp pt 7 lc rgb "#9467bd" t "S1, recommended mesh (24 graded), up", \
@@ -21,7 +29,13 @@ plot sel("up")."fig4_S1.csv" u 1:3 w lp pt 7 lc rgb "#1f77b4" t "S1 (e = 0) up",
      sel("up")."fig4_S2.csv" u 1:3 w lp pt 5 lc rgb "#2ca02c" t "S2 (e = 1.68 mm, C_M)", \
      sel("up")."fig4_S3.csv" u 1:3 w lp pt 9 lc rgb "#d62728" t "S3 (e = 1.68 mm, no C_M)", \
      sel("up")."fig4_S3_worst.csv" u 1:3 w lp pt 7 lc rgb "#ff7f0e" t "S3, ice at 77.26 deg, up", \
-     sel("down")."fig4_S3_worst.csv" u 1:3 w lp pt 6 dt 2 lc rgb "#ff7f0e" t "S3, ice at 77.26 deg, down"
+     sel("down")."fig4_S3_worst.csv" u 1:3 w lp pt 6 dt 2 lc rgb "#ff7f0e" t "S3, ice at 77.26 deg, down", \
+     for [b in BRANCHES] br(b, "yes") u 1:3 w l lw 3 lc rgb "#4b0082" t (b eq "S1_graded24_hopf" ? "S1 branch (recommended mesh): stable" : ""), \
+     for [b in BRANCHES] br(b, "no") u 1:3 w l lw 2 dt 2 lc rgb "#4b0082" t (b eq "S1_graded24_hopf" ? "S1 branch: unstable" : ""), \
+     br("S3_graded24_worst", "yes") u 1:3 w l lw 3 lc rgb "#8b4513" t "S3 branch at its worst angle (recommended mesh): stable", \
+     br("S3_graded24_worst", "no") u 1:3 w l lw 2 dt 2 lc rgb "#8b4513" t "S3 branch: unstable", \
+     for [k in "hopf fold torus period-doubling"] special(k) u 1:3 w p pt (k eq "hopf" ? 4 : k eq "fold" ? 8 : k eq "torus" ? 12 : 10) \
+       ps 1.8 lw 2 lc rgb "black" t k
 set title "(b) orbits at l/4 (last two cycles), from the static equilibrium (axes not to scale)"
 set xlabel "y, out of plane (m)"
 set ylabel "z, in plane (m)"
