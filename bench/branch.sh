@@ -27,7 +27,7 @@ pin=(); command -v taskset > /dev/null && pin=(taskset -c 0)
 /usr/bin/time -f '%U %S' -o "$tmp/sweep.time" "${pin[@]}" "$GALLOP" sweep "$MODEL" --wind-range 0:25:1 \
   --direction both --out "$tmp/sweep.csv" > "$tmp/sweep.txt"
 /usr/bin/time -f '%U %S' -o "$tmp/branch.time" "${pin[@]}" "$GALLOP" branch "$MODEL" --wind-range 0:25 \
-  --max-step 16 --max-points 90 --out "$tmp/branch.csv" > "$tmp/branch.txt" || true  # a loss of convergence still counts
+  --step 4 --max-step 32 --bisections 3 --max-points 90 --out "$tmp/branch.csv" > "$tmp/branch.txt" || true  # a loss of convergence still counts
 ts=$(cpu "$tmp/sweep.time") tb=$(cpu "$tmp/branch.time")
 row model "$MODEL" ""
 row sweep_both_0_25_cpu "$ts" s

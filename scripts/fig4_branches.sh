@@ -12,16 +12,24 @@
 # summary beside it (.txt, with the time split) and the CPU seconds of every
 # run in $out/fig4_branches_time.csv (part,cpu_s,wall_s).
 # Called by scripts/paper.sh with its output directory; alone:
-#   scripts/fig4_branches.sh DIR [PART...]      (default: all three parts)
+#   scripts/fig4_branches.sh DIR [PART...]
+# (default: all three parts, as two jobs: hopf then s3, and large)
 # Expensive: each point is a shooting Newton with a 207-column dense
-# monodromy (24 elements), about 15 s CPU; every run is niced.
+# monodromy (24 elements); every run is niced.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 GALLOP=${GALLOP:-build/gallop}
 case $GALLOP in /*) ;; *) GALLOP=$PWD/$GALLOP ;; esac
 out=${1:-${PAPER_OUT:-out/paper}}   # paper.sh passes its output directory
 shift || true
-parts=${*:-hopf large s3}
+if [ $# -eq 0 ]; then   # all parts, in two jobs for 2 cores
+  [ -f "$out/fig4_branches_time.csv" ] || echo "part,cpu_s,wall_s" > "$out/fig4_branches_time.csv"
+  "$0" "$out" hopf s3 & j1=$!
+  "$0" "$out" large & j2=$!
+  wait $j1; wait $j2
+  exit 0
+fi
+parts=$*
 mkdir -p "$out/tmp"
 tmp=$(mktemp -d "$out/tmp/branches.XXXXXX")   # one per call: parts may run side by side
 
@@ -30,12 +38,15 @@ S3=models/benchmark/S3_graded24.cfg
 # The ice angle minimizing S3's linear onset on THIS mesh, from
 #   gallop onset models/benchmark/S3_graded24.cfg --worst-ice-angle --angle-range 60:100 --wind-range 0:30
 # (docs/results.md, "The branches"; 77.26 deg on the paper's 16 elements).
-S3_WORST_ANGLE_G24=${S3_WORST_ANGLE_G24:-77.26}
+S3_WORST_ANGLE_G24=${S3_WORST_ANGLE_G24:-74.49}
 LARGE_W=${LARGE_W:-10}
-# The arclength step: the scaled variables make 1 unit about 1 % of W_h
-# (0.05 m/s) or of the orbit's size; 16 lets a step reach ~0.5 m/s far from
-# the Hopf point (the default 8 doubles the points on the way to 25 m/s).
-BRANCH_OPTS=(--max-step 16 --max-points 90)
+# The default IDAS tolerances (rtol 1e-9, atol 1e-11): with rtol 1e-7 /
+# atol 1e-9 the sensitivities (not in the error test) gave a multiplier of
+# 7.98 on the first orbit next to the Hopf point, where 1e-9 gives 0.99999.
+# Larger steps than the defaults instead: a first step of 4 and up to 32 in
+# the scaled arclength (1 unit is about 1 % of W_h, 0.05 m/s, or of the
+# orbit's size), 3 bisections per special point.
+BRANCH_OPTS=(--step 4 --max-step 32 --bisections 3 --max-points 90)
 
 timed() {  # part command...: run niced, record CPU and wall seconds
   local part=$1; shift

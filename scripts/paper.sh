@@ -118,6 +118,8 @@ wait "$job2"
   done
 } > "$out/fig4_comparison.csv"
 say "Figure 4 sweeps took $(( $(date +%s) - sweep_start )) s"
+say "Figure 4: the galloping branches on the recommended mesh (scripts/fig4_branches.sh, slow)"
+GALLOP="$GALLOP" scripts/fig4_branches.sh "$out"
 say "drawing the figures (gnuplot)"
 for gp in fig2 fig3 fig_growth fig4; do
   (cd "$out" && gnuplot "$OLDPWD/scripts/$gp.gp")
