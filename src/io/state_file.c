@@ -1,0 +1,221 @@
+/*
+ * state_file.c -- the full-state file (see state_file.h).
+ */
+#include "state_file.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define STATE_FORMAT "gallop-state"
+#define STATE_VERSION 1
+
+double state_file_checksum(const gallop_system *s)
+{
+  const gallop_model *m = s->model;
+  double c = 0.0;
+  /* weights that differ per entry: a permutation or a shift changes it */
+  for (int i = 0; i < 3 * m->nnodes; i++) c += m->X[i] * (1.0 + (double)(i % 13) / 13.0 + 1e-3 * i);
+  return c;
+}
+
+/* kind of y[i]: "uy3", "rz0", "vx5" */
+static void kind_name(const gallop_system *s, int i, char *buf, size_t len)
+{
+  static const char ax[] = "xyz";
+  const int qi = i < s->nq ? i : s->tdof[i - s->nq];
+  for (int k = 0; k < 6 * s->nnodes; k++)
+    if (s->eq[k] == qi) {
+      const int node = k / 6, c = k % 6;
+      const char letter = i >= s->nq ? 'v' : c < 3 ? 'u' : 'r';
+      snprintf(buf, len, "%c%c%d", letter, ax[c % 3], node);
+      return;
+    }
+  snprintf(buf, len, "?%d", i);
+}
+
+int state_file_write(const char *path, const gallop_system *s, const char *source, double W, double t,
+                     double T, int converged, const double *y, char *err, size_t errlen)
+{
+  FILE *f = fopen(path, "w");
+  if (!f) { snprintf(err, errlen, "cannot write %s: %s", path, strerror(errno)); return 1; }
+  const int n = s->nq + s->nt;
+  fprintf(f, "# the whole state y = [q; v] of the DAE at one instant (docs/cli.md, state files)\n");
+  fprintf(f, "format = %s\nversion = %d\nsource = %s\n", STATE_FORMAT, STATE_VERSION, source);
+  fprintf(f, "model = %s\n", s->model->path ? s->model->path : "");
+  fprintf(f, "nodes = %d\nelements = %d\nunknowns = %d\ndofs = %d\ntranslational_velocities = %d\n",
+          s->model->nnodes, s->model->nelem, n, s->nq, s->nt);
+  fprintf(f, "reference_checksum = %.17g\n", state_file_checksum(s));
+  fprintf(f, "wind_speed = %.17g\ntime = %.17g\n", W, t);
+  if (isnan(T)) fprintf(f, "period = none\n");
+  else fprintf(f, "period = %.17g\n", T);
+  fprintf(f, "converged = %s\n", converged < 0 ? "none" : converged ? "yes" : "no");
+  fprintf(f, "index,kind,value\n");
+  char kind[32];
+  for (int i = 0; i < n; i++) {
+    kind_name(s, i, kind, sizeof kind);
+    fprintf(f, "%d,%s,%.17g\n", i, kind, y[i]);
+  }
+  if (ferror(f) | fclose(f)) { snprintf(err, errlen, "writing %s failed", path); return 1; }
+  return 0;
+}
+
+void state_file_free(state_file *sf)
+{
+  if (!sf) return;
+  free(sf->y);
+  sf->y = NULL;
+}
+
+/* a whole number, or 0 with *ok cleared */
+static long to_long(const char *v, int *ok)
+{
+  char *e;
+  errno = 0;
+  const long x = strtol(v, &e, 10);
+  if (e == v || *e || errno) *ok = 0;
+  return x;
+}
+
+static double to_double(const char *v, int *ok)
+{
+  char *e;
+  errno = 0;
+  const double x = strtod(v, &e);
+  if (e == v || *e || errno || !isfinite(x)) *ok = 0;
+  return x;
+}
+
+static void chomp(char *l)
+{
+  size_t k = strlen(l);
+  while (k && (l[k - 1] == '\n' || l[k - 1] == '\r' || l[k - 1] == ' ' || l[k - 1] == '\t')) l[--k] = '\0';
+}
+
+int state_file_read(const char *path, const gallop_system *s, state_file *sf, char *err, size_t errlen)
+{
+  memset(sf, 0, sizeof sf[0]);
+  sf->T = NAN;
+  sf->W = sf->t = NAN;
+  sf->converged = -1;
+  FILE *f = fopen(path, "r");
+  if (!f) { snprintf(err, errlen, "cannot read %s: %s", path, strerror(errno)); return 1; }
+  const int n = s->nq + s->nt;
+  const double csum = state_file_checksum(s);
+  char line[1024], kind[32];
+  int ln = 0, in_rows = 0, rows = 0, have_format = 0, have_version = 0, have_ck = 0;
+  int have_nodes = 0, have_elem = 0, have_n = 0;
+  sf->n = n;
+  sf->y = malloc((size_t)n * sizeof *sf->y);
+  if (!sf->y) { snprintf(err, errlen, "%s: out of memory", path); fclose(f); return 1; }
+#define FAIL(...)                                                   \
+  do {                                                              \
+    int k_ = snprintf(err, errlen, "%s:%d: ", path, ln);            \
+    if (k_ >= 0 && (size_t)k_ < errlen) snprintf(err + k_, errlen - (size_t)k_, __VA_ARGS__); \
+    goto fail;                                                      \
+  } while (0)
+  while (fgets(line, sizeof line, f)) {
+    ln++;
+    if (!strchr(line, '\n') && !feof(f)) FAIL("line longer than %d characters", (int)sizeof line - 2);
+    chomp(line);
+    if (!line[0] || line[0] == '#') continue;
+    if (!in_rows) {
+      if (!strcmp(line, "index,kind,value")) {
+        if (!have_format || !have_version) FAIL("the rows start before the 'format = %s' and 'version' lines", STATE_FORMAT);
+        if (!have_nodes || !have_elem || !have_n || !have_ck)
+          FAIL("the rows start before nodes, elements, unknowns and reference_checksum are given");
+        if (isnan(sf->W)) FAIL("no wind_speed line before the rows");
+        in_rows = 1;
+        continue;
+      }
+      char *eq = strstr(line, " = ");
+      if (!eq) FAIL("expected 'key = value' or the header 'index,kind,value', got '%.60s'", line);
+      *eq = '\0';
+      const char *key = line, *v = eq + 3;
+      int ok = 1;
+      if (!have_format && strcmp(key, "format")) FAIL("the first line must be 'format = %s' (not a gallop state file?)", STATE_FORMAT);
+      if (!strcmp(key, "format")) {
+        if (strcmp(v, STATE_FORMAT)) FAIL("format '%.60s', expected '%s'", v, STATE_FORMAT);
+        have_format = 1;
+      } else if (!strcmp(key, "version")) {
+        const long ver = to_long(v, &ok);
+        if (!ok || ver != STATE_VERSION) FAIL("version '%.30s' not supported (this gallop reads version %d)", v, STATE_VERSION);
+        have_version = 1;
+      } else if (!strcmp(key, "source")) {
+        if (strcmp(v, "run") && strcmp(v, "orbit")) FAIL("source '%.30s', expected run or orbit", v);
+        snprintf(sf->source, sizeof sf->source, "%s", v);
+      } else if (!strcmp(key, "model")) {
+        snprintf(sf->model, sizeof sf->model, "%s", v);
+      } else if (!strcmp(key, "nodes") || !strcmp(key, "elements") || !strcmp(key, "unknowns") ||
+                 !strcmp(key, "dofs") || !strcmp(key, "translational_velocities")) {
+        const long x = to_long(v, &ok);
+        if (!ok) FAIL("%s '%.30s' is not a whole number", key, v);
+        const long want = !strcmp(key, "nodes") ? s->model->nnodes : !strcmp(key, "elements") ? s->model->nelem
+                        : !strcmp(key, "unknowns") ? n : !strcmp(key, "dofs") ? s->nq : s->nt;
+        if (x != want)
+          FAIL("%s = %ld, but the model %s has %ld: a state of another mesh (written for %s)", key, x,
+               s->model->path ? s->model->path : "", want, sf->model[0] ? sf->model : "an unnamed model");
+        if (!strcmp(key, "nodes")) have_nodes = 1;
+        else if (!strcmp(key, "elements")) have_elem = 1;
+        else if (!strcmp(key, "unknowns")) have_n = 1;
+      } else if (!strcmp(key, "reference_checksum")) {
+        const double x = to_double(v, &ok);
+        if (!ok) FAIL("reference_checksum '%.40s' is not a number", v);
+        if (!(fabs(x - csum) <= 1e-12 * fmax(1.0, fabs(csum))))
+          FAIL("reference_checksum %.17g, but the model %s gives %.17g: the reference geometry (span, sag, "
+               "grading) differs, a state of another mesh (written for %s)", x, s->model->path ? s->model->path : "",
+               csum, sf->model[0] ? sf->model : "an unnamed model");
+        have_ck = 1;
+      } else if (!strcmp(key, "wind_speed") || !strcmp(key, "time")) {
+        const double x = to_double(v, &ok);
+        if (!ok) FAIL("%s '%.40s' is not a finite number", key, v);
+        if (!strcmp(key, "wind_speed")) sf->W = x;
+        else sf->t = x;
+      } else if (!strcmp(key, "period")) {
+        if (strcmp(v, "none")) {
+          sf->T = to_double(v, &ok);
+          if (!ok || !(sf->T > 0.0)) FAIL("period '%.40s' is neither none nor a number > 0", v);
+        }
+      } else if (!strcmp(key, "converged")) {
+        if (!strcmp(v, "yes")) sf->converged = 1;
+        else if (!strcmp(v, "no")) sf->converged = 0;
+        else if (!strcmp(v, "none")) sf->converged = -1;
+        else FAIL("converged '%.30s', expected yes, no or none", v);
+      } else
+        FAIL("unknown key '%.40s'", key);
+      continue;
+    }
+    /* a row: index,kind,value */
+    char *c1 = strchr(line, ','), *c2 = c1 ? strchr(c1 + 1, ',') : NULL;
+    if (!c1 || !c2 || strchr(c2 + 1, ',')) FAIL("expected a row 'index,kind,value', got '%.60s'", line);
+    *c1 = *c2 = '\0';
+    int ok = 1;
+    const long idx = to_long(line, &ok);
+    if (!ok) FAIL("index '%.30s' is not a whole number", line);
+    if (idx != rows) {
+      if (rows >= n) FAIL("more than the %d rows of the unknowns", n);
+      FAIL("index %ld where %d was expected (rows in the order of y)", idx, rows);
+    }
+    if (rows >= n) FAIL("more than the %d rows of the unknowns", n);
+    kind_name(s, rows, kind, sizeof kind);
+    if (strcmp(c1 + 1, kind))
+      FAIL("row %d is %.30s, but the model's unknown %d is %s: a state of another mesh or other restraints",
+           rows, c1 + 1, rows, kind);
+    const double x = to_double(c2 + 1, &ok);
+    if (!ok) FAIL("value '%.40s' is not a finite number", c2 + 1);
+    sf->y[rows++] = x;
+  }
+  if (ferror(f)) FAIL("read error");
+  if (!have_format) FAIL("empty: not a gallop state file");
+  if (!in_rows) FAIL("no 'index,kind,value' header: the rows are missing");
+  if (rows < n) FAIL("%d rows, the model has %d unknowns (the file is cut short)", rows, n);
+  fclose(f);
+  return 0;
+fail:
+#undef FAIL
+  fclose(f);
+  state_file_free(sf);
+  return 1;
+}
