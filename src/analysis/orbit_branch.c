@@ -107,8 +107,60 @@ static void secant(const branch_run_ctx *b, const double *ua, const double *ub, 
   for (int k = 0; k < b->N; k++) tau[k] /= n;
 }
 
-int branch_run(orbit_ctx *c, double W_h, const branch_options *o, branch_fn fn, branch_row_fn row,
-               void *ctx, branch_result *res)
+/* The start from a given orbit: the orbit solved at W0 (point 0, uprev),
+ * a second one at W0 + dir dW by orbit_solve from the first (point 1,
+ * ucur), dW = step / D_W (one first step in W alone); their secant is the
+ * first tangent, so the steps go on in the direction dir.  D as from a
+ * Hopf point, with the first orbit's T and W0. */
+static int start_from_orbit(branch_run_ctx *b, double W0, const double *x0, double T0, int dir, double *uprev,
+                            double *ucur, branch_point *pcur, orbit_solution *sol, orbit_solution *sol2,
+                            floquet_result *fl, branch_result *res)
+{
+  orbit_ctx *c = b->c;
+  const int nd = b->nd;
+  char err[512];
+  if (orbit_move_to(c, W0, err, sizeof err)) {
+    snprintf(res->message, sizeof res->message, "branch: %s", err);
+    return 1;
+  }
+  if (orbit_solve(c, W0, x0, T0, sol)) {
+    snprintf(res->message, sizeof res->message, "branch: the start orbit at W = %g m/s: %s", W0, sol->why);
+    return 1;
+  }
+  for (int k = 0; k < nd; k++) b->D[k] = 1.0 / c->scale[k];
+  b->D[nd] = 1.0 / (0.01 * sol->T);
+  b->D[nd + 1] = 1.0 / (0.01 * fmax(W0, 1.0));
+  if (describe(b, sol, pcur, fl, err, sizeof err) || measure(b, sol, pcur, err, sizeof err)) {
+    snprintf(res->message, sizeof res->message, "branch: %s", err);
+    return 1;
+  }
+  pack(sol, nd, uprev);
+  if (emit(b, pcur, res)) return 2;
+  const double W1 = W0 + dir * b->o->step.step / b->D[nd + 1];
+  if (orbit_move_to(c, W1, err, sizeof err)) {
+    snprintf(res->message, sizeof res->message, "branch: %s", err);
+    return 1;
+  }
+  if (orbit_solve(c, W1, sol->x, sol->T, sol2)) {
+    res->failed = 1;
+    snprintf(res->message, sizeof res->message, "branch: the second orbit, at W = %g m/s (%s from the start): %s",
+             W1, dir > 0 ? "up" : "down", sol2->why);
+    return 1;
+  }
+  if (describe(b, sol2, pcur, fl, err, sizeof err) || measure(b, sol2, pcur, err, sizeof err)) {
+    snprintf(res->message, sizeof res->message, "branch: %s", err);
+    return 1;
+  }
+  pack(sol2, nd, ucur);
+  orbit_solution_free(sol2);
+  if (emit(b, pcur, res)) return 2;
+  return 0;
+}
+
+/* From the Hopf point W_h (x0 NULL), or from the orbit (x0, T0) at W_h in
+ * the direction dir (+1 up, -1 down in W). */
+static int branch_go(orbit_ctx *c, double W_h, const double *x0, double T0, int dir, const branch_options *o,
+                     branch_fn fn, branch_row_fn row, void *ctx, branch_result *res)
 {
   memset(res, 0, sizeof *res);
   const int nd = c->nd, N = nd + 2;
@@ -128,6 +180,14 @@ int branch_run(orbit_ctx *c, double W_h, const branch_options *o, branch_fn fn, 
   if (!x || !yeq || !uprev || !ucur || !unew || !tau || !upred || !b.D) {
     snprintf(res->message, sizeof res->message, "branch: out of memory");
     goto done;
+  }
+  if (x0) {
+    const int rs = start_from_orbit(&b, W_h, x0, T0, dir, uprev, ucur, &pcur, &sol, &bis, &fl, res);
+    if (rs) {
+      if (rs == 2) status = 0;  /* stopped by fn */
+      goto done;
+    }
+    goto steps;
   }
   /* the Hopf end of the branch */
   double Th;
@@ -169,6 +229,7 @@ int branch_run(orbit_ctx *c, double W_h, const branch_options *o, branch_fn fn, 
   pack(&sol, nd, ucur);
   if (emit(&b, &pcur, res)) { status = 0; goto done; }
 
+steps:;
   double ds = o->step.step;
   const double ds_min = o->step.step * o->step.min_step_fraction;
   for (int k = 0; res->points < o->step.max_points; k++) {
@@ -248,4 +309,16 @@ done:
   orbit_solution_free(&bis);
   free(x); free(yeq); free(uprev); free(ucur); free(unew); free(tau); free(upred); free(b.D);
   return status;
+}
+
+int branch_run(orbit_ctx *c, double W_h, const branch_options *o, branch_fn fn, branch_row_fn row,
+               void *ctx, branch_result *res)
+{
+  return branch_go(c, W_h, NULL, NAN, 0, o, fn, row, ctx, res);
+}
+
+int branch_run_from_orbit(orbit_ctx *c, double W, const double *x, double T, int direction,
+                          const branch_options *o, branch_fn fn, branch_row_fn row, void *ctx, branch_result *res)
+{
+  return branch_go(c, W, x, T, direction < 0 ? -1 : +1, o, fn, row, ctx, res);
 }

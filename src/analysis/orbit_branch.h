@@ -74,4 +74,13 @@ typedef struct {
 int branch_run(orbit_ctx *c, double W_h, const branch_options *o, branch_fn fn, branch_row_fn row,
                void *ctx, branch_result *res);
 
+/* From a given orbit (x, T) at W (orbit_start_state: the scales set): the
+ * orbit solved at W (point 0), a second orbit at W + direction dW by
+ * orbit_solve (point 1; dW = 1 % of max(W, 1 m/s) times the first step),
+ * then the steps from their secant, so in W going up (direction +1) or
+ * down (-1).  The end tests are those of branch_run (the amplitude below
+ * eps / 2 ends at the Hopf point).  0 or 1 as branch_run. */
+int branch_run_from_orbit(orbit_ctx *c, double W, const double *x, double T, int direction,
+                          const branch_options *o, branch_fn fn, branch_row_fn row, void *ctx, branch_result *res);
+
 #endif

@@ -699,3 +699,20 @@ int orbit_start_mode(orbit_ctx *c, double W, const char *mode, double amp, doubl
   orbit_section(c, y, x);
   return scales_from_guess(c, x, *T, W, err, errlen);
 }
+
+/* ---- starts from a saved state (state_file.h) ------------------------------- */
+
+void orbit_full_state(const orbit_ctx *c, const double *x, double *y)
+{
+  full_state(c, x, y);
+}
+
+int orbit_start_state(orbit_ctx *c, double W, const double *y, double T, double *x, char *err, size_t errlen)
+{
+  if (orbit_move_to(c, W, err, errlen)) return 1;
+  /* the file's rotations: the guess of the algebraic part (IDACalcIC makes
+   * them consistent with x at every flow's start) */
+  memcpy(c->yalg, y, (size_t)c->n * sizeof *y);
+  orbit_section(c, y, x);
+  return scales_from_guess(c, x, T, W, err, errlen);
+}

@@ -169,4 +169,14 @@ typedef int (*orbit_row_fn)(void *ctx, double t, const double h[5], const double
 int orbit_measure(orbit_ctx *c, const double *x, double T, double W, orbit_measures *m,
                   orbit_row_fn row, void *ctx, char *err, size_t errlen);
 
+/* Starts from a saved state (state_file.h; docs/orbits.md section 6).
+ * orbit_full_state: the full state y (n) of the section state x, with the
+ * algebraic components of the last consistent state (after orbit_solve:
+ * those of the solution).  orbit_start_state: the section state x of the
+ * full state y at W (the equilibrium moved there), y's algebraic part kept
+ * as the guess, the unknowns' scales from one period T of the guess.
+ * 0, or nonzero with err. */
+void orbit_full_state(const orbit_ctx *c, const double *x, double *y);
+int orbit_start_state(orbit_ctx *c, double W, const double *y, double T, double *x, char *err, size_t errlen);
+
 #endif

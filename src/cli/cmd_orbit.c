@@ -7,7 +7,9 @@
  *   start  default: the least stable mode integrated with IDA until the
  *          sweep's cycle detector calls the motion periodic; --perturb: the
  *          equilibrium plus the named mode (`least` for the least stable)
- *          with its period 2 pi / omega.
+ *          with its period 2 pi / omega; --from-run FILE: a state file
+ *          (io/state_file.h, cli_state.h).
+ *   --state-out FILE    the orbit's start state with T and W (a state file).
  *   stdout `name = value unit` lines: period, amplitude_quarter(_y, _z),
  *          amplitude_mid, max_tension, min_tension, stable, max_multiplier,
  *          trivial_multiplier (its distance from 1), newton_iterations,
@@ -29,10 +31,11 @@
 #include "analysis/onset.h"
 #include "analysis/orbit_shoot.h"
 #include "cli.h"
+#include "cli_state.h"
 #include "out_run.h"
 
 typedef struct {
-  const char *out, *mult, *perturb, *envelope, *vtk;
+  const char *out, *mult, *perturb, *envelope, *vtk, *from_run, *state_out;
   double W, period_guess;
   int sens_errcon;
   orbit_options o;
@@ -43,6 +46,11 @@ static const cli_option orbit_opts[] = {
   { "--perturb", "MODE:AMP", CLI_STRING, offsetof(orbit_args, perturb), 0,
     "start from the equilibrium plus a mode (least: the least stable), m, with its\n"
     "period, instead of an IDA run settled by the sweep's cycle detector" },
+  { "--from-run", "FILE", CLI_STRING, offsetof(orbit_args, from_run), 0,
+    "start from a state file (gallop run/orbit --state-out); --wind defaults to\n"
+    "its speed, the period to its own, else the least stable mode's" },
+  { "--state-out", "FILE", CLI_STRING, offsetof(orbit_args, state_out), CLI_OUTPUT,
+    "the orbit's start state, period and W as a state file (docs/cli.md)" },
   { "--period-guess", "T", CLI_DOUBLE, offsetof(orbit_args, period_guess), CLI_POSITIVE,
     "period of the start, s (default: from the start)" },
   { "--out", "FILE", CLI_STRING, offsetof(orbit_args, out), CLI_OUTPUT,
@@ -72,7 +80,11 @@ static int orbit_parse(int argc, char **argv, orbit_args *a, const char **model)
   const int rc = cli_parse(&cli_cmd_orbit, argc, argv, a, model);
   if (rc) return rc;
   if (a->sens_errcon) a->o.sens_errcon = 1;
-  if (cli_require(&cli_cmd_orbit, "--wind", isnan(a->W) ? NULL : &a->W)) return 2;
+  if (!a->from_run && cli_require(&cli_cmd_orbit, "--wind", isnan(a->W) ? NULL : &a->W)) return 2;
+  if (a->from_run && a->perturb) {
+    fprintf(stderr, "gallop orbit: --from-run and --perturb are two starts: give one\n");
+    return 2;
+  }
   if (a->o.max_iters < 1 || a->o.samples < 8) {
     fprintf(stderr, "gallop orbit: --max-iters must be >= 1 and --samples >= 8\n");
     return 2;
@@ -124,13 +136,18 @@ static int cmd_orbit(int argc, char **argv)
   const double t0 = dyn_clock();
   status = 1;
   if (!x) goto done;
+  char from[1400] = "";
+  if (a.from_run && cli_state_start(c, "orbit", a.from_run, 0, &a.W, a.period_guess, x, &T, from, sizeof from))
+    goto done;
   printf("model = %s\n", m->path);
   printf("wind_speed = %.6g m/s\n", a.W);
   printf("unknowns = %d (differential state on the section) + period\n", c->nd);
   printf("integrator = IDAS, rtol %.3g, atol %.3g, staggered sensitivities%s\n", a.o.rtol, a.o.atol,
          a.o.sens_errcon ? " in the error test" : " (not in the error test)");
   fflush(stdout);
-  if (a.perturb) {
+  if (a.from_run)
+    printf("start = %s\n", from);
+  else if (a.perturb) {
     char name[64];
     if (orbit_start_mode(c, a.W, mode, amp, x, &T, name, sizeof name, err, sizeof err)) {
       fprintf(stderr, "gallop orbit: %s\n", err);
@@ -150,6 +167,7 @@ static int cmd_orbit(int argc, char **argv)
   fflush(stdout);
   if (orbit_solve(c, a.W, x, T, &sol)) {
     fprintf(stderr, "gallop orbit: %s\n", sol.why);
+    if (a.state_out && sol.x) cli_state_write_orbit(c, "orbit", a.state_out, a.W, sol.x, sol.T, 0);
     printf("converged = no\n");
     printf("newton_iterations = %d\n", sol.newton_iters);
     printf("residual = %.3e\n", sol.residual);
@@ -168,12 +186,14 @@ static int cmd_orbit(int argc, char **argv)
     fprintf(stderr, "gallop orbit: Newton (W = %g m/s) stopped where the trivial Floquet multiplier is %.3g from 1 "
             "(at most %g on a periodic orbit): not a cycle; start nearer the orbit or tighten --ftol/--rtol\n",
             a.W, fl.trivial_distance, ORBIT_TRIVIAL_MAX);
+    if (a.state_out && sol.x) cli_state_write_orbit(c, "orbit", a.state_out, a.W, sol.x, sol.T, 0);
     printf("converged = no\n");
     printf("trivial_multiplier = %.3e\n", fl.trivial_distance);
     printf("newton_iterations = %d\n", sol.newton_iters);
     printf("residual = %.3e\n", sol.residual);
     goto done;
   }
+  if (a.state_out && cli_state_write_orbit(c, "orbit", a.state_out, a.W, sol.x, sol.T, 1)) goto done;
   out_rows orow = { NULL, NULL };
   if (a.out) {
     fo = cli_csv_open(a.out, "t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg", argc, argv);

@@ -33,11 +33,12 @@
 #include "analysis/dynamics.h"
 #include "analysis/stability.h"
 #include "cli.h"
+#include "io/state_file.h"
 #include "out_run.h"
 #include "out_stations.h"
 
 typedef struct {
-  const char *out, *integrator, *perturb, *stations;
+  const char *out, *integrator, *perturb, *stations, *state_out;
   double W, J;
   int max_steps; /* o.max_steps is a long */
   out_run_paths xp;
@@ -72,6 +73,8 @@ static const cli_option run_opts[] = {
     "per node over t >= settle: peak-to-peak y, z and the best-fit ellipse\nof the y-z orbit" },
   { "--settle", "T", CLI_DOUBLE, offsetof(run_args, xp.settle), 0, "start of the envelope's window, s (default T/2)" },
   { "--vtk", "DIR", CLI_STRING, offsetof(run_args, xp.vtk), CLI_OUTDIR, "ParaView series DIR/run.pvd, one frame per row" },
+  { "--state-out", "FILE", CLI_STRING, offsetof(run_args, state_out), CLI_OUTPUT,
+    "the whole state at the last row (q and velocities; a start for\ngallop orbit --from-run; DAE form only)" },
   CLI_END
 };
 
@@ -85,6 +88,8 @@ typedef struct {
   progress pr;
   int write_failed;     /* the CSV could not be written: the run stops */
   double t_last;        /* time of the last row written                */
+  double *y_last;       /* --state-out: the state at t_last (n), or NULL */
+  int n;
 } run_output;
 
 static int run_row(void *ctx, double t, const double *y)
@@ -99,6 +104,7 @@ static int run_row(void *ctx, double t, const double *y)
     return 1;
   }
   ro->t_last = t;
+  if (ro->y_last) memcpy(ro->y_last, y, (size_t)ro->n * sizeof *y);
   out_run_row(ro->extra, t, y);
   for (int k = 0; k < 5; k++) ro->maxabs[k] = fmax(ro->maxabs[k], fabs(h[k]));
   progress_update(&ro->pr, t, "t = %.2f of %.2f s", t, ro->duration);
@@ -165,6 +171,12 @@ static int cmd_run(int argc, char **argv)
     status = 1;
     goto done;
   }
+  if (a.state_out && p.form != DYN_FORM_DAE) {
+    /* the state file holds y = [q; v] of the DAE, the start of the orbits */
+    fprintf(stderr, "gallop run: --state-out needs the DAE form (massless rotations); this run has rotary inertia\n");
+    status = 2;
+    goto done;
+  }
   if (stations && (status = station_set_init(&chosen, s, c->q, stations))) goto done;
   cli_signals_install();
   f = cli_csv_open(out, stations ? chosen.header : "t,y_quarter,z_quarter,y_mid,z_mid,twist_mid_deg", argc, argv);
@@ -195,6 +207,12 @@ static int cmd_run(int argc, char **argv)
   ro.chosen = stations ? &chosen : NULL;
   ro.extra = &extra;
   dyn_stations_init(&ro.st, s, c->q);
+  ro.n = p.n;
+  if (a.state_out && !(ro.y_last = malloc((size_t)p.n * sizeof *ro.y_last))) {
+    fprintf(stderr, "gallop run: out of memory\n");
+    status = 1;
+    goto done;
+  }
   ro.duration = o.duration;
   if (stations)
     for (int k = 0; k < chosen.n; k++)
@@ -244,6 +262,15 @@ static int cmd_run(int argc, char **argv)
   printf("max_abs_y_mid = %.6e m\n", ro.maxabs[2]);
   printf("max_abs_z_mid = %.6e m\n", ro.maxabs[3]);
   printf("max_abs_twist_mid = %.6f deg\n", ro.maxabs[4]);
+  if (a.state_out && res.rows > 0) {
+    if (state_file_write(a.state_out, s, "run", W, ro.t_last, NAN, -1, ro.y_last, err, sizeof err)) {
+      fprintf(stderr, "gallop run: --state-out: %s\n", err);
+      status = status ? status : 1;
+    } else
+      printf("state_out = %s (t = %.9g s)\n", a.state_out, ro.t_last);
+  }
+  free(ro.y_last);
+  ro.y_last = NULL;
 
 done:
   if (extra_open && out_run_close(&extra, stdout)) status = status ? status : 1;
