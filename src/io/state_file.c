@@ -9,6 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/so3.h"
+
 #define STATE_FORMAT "gallop-state"
 #define STATE_VERSION 1
 
@@ -19,6 +21,34 @@ double state_file_checksum(const gallop_system *s)
   /* weights that differ per entry: a permutation or a shift changes it */
   for (int i = 0; i < 3 * m->nnodes; i++) c += m->X[i] * (1.0 + (double)(i % 13) / 13.0 + 1e-3 * i);
   return c;
+}
+
+/* The rotation entries of q are increments theta on base rotations Rb
+ * (R = exp(theta) Rb) that depend on the history of the static solves
+ * (system_rebase); the file holds the absolute rotation vectors log(R),
+ * which another process, with other Rb, maps back to its own theta.
+ * to_file: theta -> log(R); else log(R) -> theta = log(exp(r) Rb^T).  A
+ * restrained component is left out on both ways. */
+static void rotations_convert(const gallop_system *s, double *y, int to_file)
+{
+  for (int i = 0; i < s->nnodes; i++) {
+    double th[3], E[9], R[9];
+    int any = 0;
+    for (int k = 0; k < 3; k++) {
+      const int ir = s->eq[6 * i + 3 + k];
+      th[k] = ir >= 0 ? y[ir] : 0.0;
+      any |= ir >= 0;
+    }
+    if (!any) continue;
+    so3_exp(th, E);
+    if (to_file) mat3_mul(E, s->Rb + 9 * i, R);
+    else mat3_mult(E, s->Rb + 9 * i, R);
+    so3_log(R, th);
+    for (int k = 0; k < 3; k++) {
+      const int ir = s->eq[6 * i + 3 + k];
+      if (ir >= 0) y[ir] = th[k];
+    }
+  }
 }
 
 /* kind of y[i]: "uy3", "rz0", "vx5" */
@@ -39,10 +69,15 @@ static void kind_name(const gallop_system *s, int i, char *buf, size_t len)
 int state_file_write(const char *path, const gallop_system *s, const char *source, double W, double t,
                      double T, int converged, const double *y, char *err, size_t errlen)
 {
-  FILE *f = fopen(path, "w");
-  if (!f) { snprintf(err, errlen, "cannot write %s: %s", path, strerror(errno)); return 1; }
   const int n = s->nq + s->nt;
-  fprintf(f, "# the whole state y = [q; v] of the DAE at one instant (docs/cli.md, state files)\n");
+  double *ya = malloc((size_t)n * sizeof *ya);
+  if (!ya) { snprintf(err, errlen, "%s: out of memory", path); return 1; }
+  memcpy(ya, y, (size_t)n * sizeof *ya);
+  rotations_convert(s, ya, 1);
+  FILE *f = fopen(path, "w");
+  if (!f) { snprintf(err, errlen, "cannot write %s: %s", path, strerror(errno)); free(ya); return 1; }
+  fprintf(f, "# the whole state y = [q; v] of the DAE at one instant (docs/cli.md, state files):\n"
+             "# u displacement (m), r rotation vector log(R) (rad), v velocity (m/s); global axes\n");
   fprintf(f, "format = %s\nversion = %d\nsource = %s\n", STATE_FORMAT, STATE_VERSION, source);
   fprintf(f, "model = %s\n", s->model->path ? s->model->path : "");
   fprintf(f, "nodes = %d\nelements = %d\nunknowns = %d\ndofs = %d\ntranslational_velocities = %d\n",
@@ -56,8 +91,9 @@ int state_file_write(const char *path, const gallop_system *s, const char *sourc
   char kind[32];
   for (int i = 0; i < n; i++) {
     kind_name(s, i, kind, sizeof kind);
-    fprintf(f, "%d,%s,%.17g\n", i, kind, y[i]);
+    fprintf(f, "%d,%s,%.17g\n", i, kind, ya[i]);
   }
+  free(ya);
   if (ferror(f) | fclose(f)) { snprintf(err, errlen, "writing %s failed", path); return 1; }
   return 0;
 }
@@ -212,6 +248,7 @@ int state_file_read(const char *path, const gallop_system *s, state_file *sf, ch
   if (!in_rows) FAIL("no 'index,kind,value' header: the rows are missing");
   if (rows < n) FAIL("%d rows, the model has %d unknowns (the file is cut short)", rows, n);
   fclose(f);
+  rotations_convert(s, sf->y, 0);
   return 0;
 fail:
 #undef FAIL

@@ -26,8 +26,12 @@
  *
  * kind names the component: u/r (displacement, rotation vector) or v
  * (translational velocity), x/y/z (global axes) and the node number
- * (0-based), so that a row maps to the same DOF in every reading.  Values
- * are written with 17 significant digits: a round trip is exact.
+ * (0-based), so that a row maps to the same DOF in every reading.  The
+ * rotations are the nodes' absolute rotation vectors log(R), not gallop's
+ * internal increments on the base rotations (these depend on the history
+ * of the static solves, so differ between processes).  Values
+ * are written with 17 significant digits: a round trip is exact for the
+ * displacements and velocities, to round-off (1e-15) for the rotations.
  *
  * The reader refuses (with the file, the line and what is wrong) a file
  * whose mesh differs from the system's: nodes, elements, unknowns, the
