@@ -5,6 +5,9 @@
  * pseudo-arclength continuation of the shooting equations, with Floquet
  * multipliers and the special points they show (orbit_branch.h).
  *
+ *   --from-orbit FILE [--direction up|down]: from a converged orbit of a
+ *          state file (cli_state.h) instead of a Hopf point
+ *          (branch_run_from_orbit), its first row that orbit.
  *   CSV    wind_speed,period,amplitude_quarter,amplitude_quarter_y,
  *          amplitude_quarter_z,amplitude_mid,max_tension,min_tension,stable,
  *          max_multiplier,bifurcation,newton_iterations -- one row per
@@ -24,9 +27,10 @@
 #include "analysis/onset.h"
 #include "analysis/orbit_branch.h"
 #include "cli.h"
+#include "cli_state.h"
 
 typedef struct {
-  const char *out, *orbits, *from;
+  const char *out, *orbits, *from, *from_orbit, *direction;
   cli_range range;
   branch_options b;
   orbit_options o;
@@ -42,6 +46,12 @@ static const cli_option branch_opts[] = {
     "stop when W leaves [A, B], m/s (default 0:30)" },
   { "--from-hopf", "onset|restabilization|W", CLI_STRING, offsetof(branch_args, from), 0,
     "the Hopf point to start from (default onset)" },
+  { "--from-orbit", "FILE", CLI_STRING, offsetof(branch_args, from_orbit), 0,
+    "start from a converged orbit (gallop orbit --state-out) at its W instead of\n"
+    "a Hopf point" },
+  { "--direction", "up|down", CLI_STRING, offsetof(branch_args, direction), 0,
+    "with --from-orbit: continue up or down in W (default up); from a Hopf\n"
+    "point the side is the corrector's (docs/orbits.md), not a choice" },
   { "--orbits", "FILE", CLI_STRING, offsetof(branch_args, orbits), CLI_OUTPUT,
     "point,wind_speed,t,y_quarter,z_quarter: the l/4 orbit at every point" },
   { "--eps", "A", CLI_DOUBLE, offsetof(branch_args, b.eps), CLI_POSITIVE, "amplitude of the first orbit, m" },
@@ -60,13 +70,27 @@ static const cli_option branch_opts[] = {
 static int branch_parse(int argc, char **argv, branch_args *a, const char **model)
 {
   memset(a, 0, sizeof *a);
-  a->from = "onset";
   a->range = (cli_range)CLI_RANGE_UNSET;
   branch_options_default(&a->b);
   orbit_options_default(&a->o);
   const int rc = cli_parse(&cli_cmd_branch, argc, argv, a, model);
   if (rc) return rc;
   if (cli_require(&cli_cmd_branch, "--out", a->out)) return 2;
+  const int from_given = a->from != NULL;
+  if (!a->from) a->from = "onset";
+  if (a->direction && strcmp(a->direction, "up") && strcmp(a->direction, "down")) {
+    fprintf(stderr, "gallop branch: --direction wants up or down (got '%s')\n", a->direction);
+    return 2;
+  }
+  if (a->direction && !a->from_orbit) {
+    fprintf(stderr, "gallop branch: --direction goes with --from-orbit: from a Hopf point the orbits exist on "
+            "one side only, which the first corrector finds (docs/orbits.md)\n");
+    return 2;
+  }
+  if (a->from_orbit && from_given) {
+    fprintf(stderr, "gallop branch: --from-orbit and --from-hopf are two starts: give one\n");
+    return 2;
+  }
   a->A = a->range.given ? a->range.a : 0.0;
   a->B = a->range.given ? a->range.b : 30.0;
   if (!(a->B > a->A)) {
@@ -133,10 +157,14 @@ static int cmd_branch(int argc, char **argv)
   status = 1;
   const double t0 = dyn_clock();
   /* the Hopf point */
-  double Wh = NAN;
-  char *end;
+  double Wh = NAN, T0 = NAN, *x0 = NULL;
+  char *end, from[1400] = "";
   const double Wgiven = strtod(a.from, &end);
-  if (end != a.from && !*end) Wh = Wgiven;
+  if (a.from_orbit) {
+    /* a converged orbit: its W, T and state */
+    if (!(x0 = malloc((size_t)c->nd * sizeof *x0))) goto done;
+    if (cli_state_start(c, "branch", a.from_orbit, 1, &Wh, NAN, x0, &T0, from, sizeof from)) goto done;
+  } else if (end != a.from && !*end) Wh = Wgiven;
   else if (!strcmp(a.from, "onset") || !strcmp(a.from, "restabilization")) {
     const int want_onset = !strcmp(a.from, "onset");
     onset_options oo;
@@ -174,12 +202,15 @@ static int cmd_branch(int argc, char **argv)
   bo.progress = cli_progress_enabled();
   printf("model = %s\n", m->path);
   printf("wind_range = %g:%g m/s\n", a.A, a.B);
-  printf("hopf_start = %.6f m/s (%s)\n", Wh, a.from);
+  if (x0) printf("orbit_start = %.6f m/s, %s, direction %s\n", Wh, from, a.direction ? a.direction : "up");
+  else printf("hopf_start = %.6f m/s (%s)\n", Wh, a.from);
   printf("unknowns = %d (section state) + period + wind speed\n", c->nd);
   printf("integrator = IDAS, rtol %.3g, atol %.3g; Newton ftol %.3g\n", a.o.rtol, a.o.atol, a.o.ftol);
   fflush(stdout);
   branch_result res;
-  const int rc = branch_run(c, Wh, &a.b, point_row, a.orbits ? orbit_row : NULL, &bo, &res);
+  const int rc = x0 ? branch_run_from_orbit(c, Wh, x0, T0, a.direction && !strcmp(a.direction, "down") ? -1 : +1, &a.b,
+                                            point_row, a.orbits ? orbit_row : NULL, &bo, &res)
+                    : branch_run(c, Wh, &a.b, point_row, a.orbits ? orbit_row : NULL, &bo, &res);
   for (int k = 0; k < bo.nspecial; k++) printf("%s\n", bo.special[k]);
   printf("points = %d\n", res.points);
   if (res.points > 0) printf("max_amplitude_quarter = %.9g m (at W = %.6f m/s)\n", bo.max_amp, bo.max_amp_W);
@@ -195,6 +226,7 @@ static int cmd_branch(int argc, char **argv)
 done:
   if (bo.f && fclose(bo.f)) status = 1;
   if (bo.fo && fclose(bo.fo)) status = 1;
+  free(x0);
   orbit_free(c);
   model_free(m);
   return status;
