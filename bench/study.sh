@@ -35,7 +35,7 @@ row study_check_per_case "$(echo "($t1 - $t0) * 1000 / $N" | bc -l | xargs print
 row shell_check_per_case "$(echo "($t2 - $t1) * 1000 / $N" | bc -l | xargs printf '%.2f')" ms
 row binary_start_per_case "$(echo "($t3 - $t2) * 1000 / $N" | bc -l | xargs printf '%.2f')" ms
 
-if command -v mpirun > /dev/null && ldd "$GALLOP" | grep -q libmpi; then
+if command -v mpirun > /dev/null && ldd "$GALLOP" | grep libmpi > /dev/null; then
   cat > "$tmp/map.cfg" <<CFG
 model = "$PWD/models/benchmark/S3.cfg"; analysis = "onset";
 options = { wind_range = "0:30"; };

@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # onset_map.sh -- the maps of the galloping onset of the benchmark cable S3
 # (called by scripts/paper.sh; runs alone too):
-#   results/onset_map.csv   onset over ice angle x eccentricity
-#                           (models/studies/onset_map_S3.cfg, 288 cases)
-#   results/onset_yaw.csv   onset against the yaw of the wind at the worst
-#                           ice angle (models/studies/onset_yaw_S3.cfg)
-#   results/onset_map.png, results/onset_yaw.png   their figures
+#   OUT/onset_map.csv   onset over ice angle x eccentricity
+#                       (models/studies/onset_map_S3.cfg, 288 cases, on the
+#                       recommended mesh S3_graded24)
+#   OUT/onset_yaw.csv   onset against the yaw of the wind at the worst
+#                       ice angle (models/studies/onset_yaw_S3.cfg)
+#   OUT/onset_map.png, OUT/onset_yaw.png   their figures
+# OUT is the first argument (paper.sh passes its $out), else $PAPER_OUT, else
+# out/paper; `make publish` copies it into results/.
 # Both studies run on RANKS MPI ranks (default 2) when gallop was built with
 # MPI and mpirun exists, else serially with --jobs RANKS.
 # ONSET_MAP_STEP=10 runs a coarser angle grid (10 deg instead of 5);
@@ -15,14 +18,14 @@ cd "$(dirname "$0")/.."
 GALLOP=${GALLOP:-build/gallop}
 RANKS=${RANKS:-2}
 STEP=${ONSET_MAP_STEP:-5}
-out=results
-tmp=results/tmp
+out=${1:-${PAPER_OUT:-out/paper}}
+tmp=$out/tmp_onset_map
 mkdir -p "$out" "$tmp"
 start=$(date +%s)
 say() { printf '[onset_map %4ds] %s\n' $(( $(date +%s) - start )) "$*" >&2; }
 
 launch=()
-if command -v mpirun > /dev/null && ldd "$GALLOP" 2> /dev/null | grep -q libmpi; then
+if command -v mpirun > /dev/null && ldd "$GALLOP" 2> /dev/null | grep libmpi > /dev/null; then
   launch=(mpirun -n "$RANKS")
   [ "$(id -u)" -eq 0 ] && launch+=(--allow-run-as-root)
   [ "$(nproc)" -lt "$RANKS" ] && launch+=(--oversubscribe)
@@ -53,6 +56,8 @@ fi
 # Columns: 1 case, 2 ice.eccentricity, 3 ice.angle, 4 onset, 5 onset_mode,
 # 6 restabilization, ... 9 status.  "none" (no onset in 0..30 m/s) is drawn
 # as a row of marks on the top edge, a failed case as a cross below it.
+# the ice angle of the yaw study, for its title
+yaw_ice=$(sed -n 's/.*key = "ice.angle"; *values = \[\([0-9.]*\)\].*/\1/p' models/studies/onset_yaw_S3.cfg)
 gnuplot <<GP
 set terminal pngcairo size 1100,650 font ",11"
 set output "$out/onset_map.png"
@@ -64,7 +69,7 @@ set xrange [-5:360]
 set xtics 0,45,360
 set yrange [0:34.5]
 set grid
-set title "S3 benchmark cable: linear galloping onset (gallop study, wind 0-30 m/s)"
+set title "S3 benchmark cable, recommended mesh (24 graded elements): linear galloping onset (gallop study, wind 0-30 m/s)"
 set label 1 "+ : no galloping in 0-30 m/s (one row per eccentricity)      x : solver failed" at 180,33.6 center font ",10"
 set arrow 1 from -5,30 to 360,30 nohead dt 2 lc rgb "gray40"
 E = "0 0.00084 0.00168 0.00336"
@@ -86,7 +91,7 @@ set xlabel "yaw: angle between the wind and the cable (deg; 90 = normal)"
 set xrange [43:92]
 set xtics 45,5,90
 set yrange [0:34]
-set title "S3 at the ice angle 77.26 deg: onset against the wind direction"
+set title "S3 (recommended mesh) at the ice angle $yaw_ice deg: onset against the wind direction"
 set arrow 1 from 43,30 to 92,30 nohead dt 2 lc rgb "gray40"
 set label 1 "no galloping in 0-30 m/s" at 44,31.9 left font ",10"
 W0 = system("awk -F, '\$2==90 && \$4+0>0 {print \$4}' $out/onset_yaw.csv")
@@ -94,4 +99,5 @@ plot "< sort -t, -k1,1n $out/onset_yaw.csv | grep -v '^case'" using 2:(strcol(9)
      "< sort -t, -k1,1n $out/onset_yaw.csv | grep -v '^case'" using 2:(strcol(9) eq "ok" && strcol(4) eq "none" ? 31 : 1/0) with points pt 1 ps 1.5 title "no galloping", \
      (W0 eq "" ? 1/0 : real(W0) / sin(x * pi / 180)) with lines dt 3 lw 2 title "onset at 90 deg / sin(yaw) (normal component)"
 GP
+rm -rf "$tmp"
 say "figures $out/onset_map.png, $out/onset_yaw.png"

@@ -108,7 +108,7 @@ static const char onset8[] =
 static int mpi_available(void)
 {
   char *out;
-  const int rc = run("command -v mpirun && ldd " GALLOP " | grep -q libmpi", &out);
+  const int rc = run("command -v mpirun && ldd " GALLOP " | grep libmpi > /dev/null", &out);
   free(out);
   return rc == 0;
 }
