@@ -48,16 +48,34 @@ if [ "$STEP" != 5 ]; then  # a coarser copy, the model path made absolute
   grep -q "0:$((360 - STEP)):$STEP" "$tmp/onset_map_S3_$STEP.cfg" || { say "error: could not set the angle step"; exit 1; }
   map=$tmp/onset_map_S3_$STEP.cfg
 fi
+# The yaw study runs at the worst ice angle of S3 (e = 1.68 mm) on the map's
+# grid: the angle of the lowest onset, written to OUT/S3_worst_ice_angle_map.txt
+# (paper.sh refines it); the study file's own angle if nothing gallops.
+yaw=models/studies/onset_yaw_S3.cfg
+worst_on_map() {
+  awk -F, 'NR > 1 && $2 + 0 == 0.00168 && $9 == "ok" && $4 != "none" && (m == "" || $4 + 0 < m + 0) { m = $4; a = $3 }
+           END { if (a != "") print a }' "$out/onset_map.csv"
+}
 if [ -z "${ONSET_MAP_PLOT_ONLY:-}" ]; then  # ONSET_MAP_PLOT_ONLY=1: redraw the figures only
   study "$map" "$out/onset_map.csv"
-  study models/studies/onset_yaw_S3.cfg "$out/onset_yaw.csv"
+  a=$(worst_on_map)
+  if [ -n "$a" ]; then
+    echo "$a" > "$out/S3_worst_ice_angle_map.txt"
+    sed -e "s#values = \[77.26\]#values = [$a]#" -e "s#\"../benchmark/#\"$PWD/models/benchmark/#" "$yaw" > "$tmp/onset_yaw_S3.cfg"
+    grep -q "values = \[$a\]" "$tmp/onset_yaw_S3.cfg" || { say "error: could not set the ice angle of the yaw study"; exit 1; }
+    yaw=$tmp/onset_yaw_S3.cfg
+    say "worst ice angle of S3 on the map: $a deg (the yaw study runs there)"
+  else
+    say "S3 (e = 1.68 mm) gallops at no ice angle of the map: the yaw study keeps its file's angle"
+  fi
+  study "$yaw" "$out/onset_yaw.csv"
 fi
 
 # Columns: 1 case, 2 ice.eccentricity, 3 ice.angle, 4 onset, 5 onset_mode,
 # 6 restabilization, ... 9 status.  "none" (no onset in 0..30 m/s) is drawn
 # as a row of marks on the top edge, a failed case as a cross below it.
 # the ice angle of the yaw study, for its title
-yaw_ice=$(sed -n 's/.*key = "ice.angle"; *values = \[\([0-9.]*\)\].*/\1/p' models/studies/onset_yaw_S3.cfg)
+yaw_ice=$(awk -F, 'NR > 1 { print $3; exit }' "$out/onset_yaw.csv")
 gnuplot <<GP
 set terminal pngcairo size 1100,650 font ",11"
 set output "$out/onset_map.png"

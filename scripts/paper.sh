@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # paper.sh -- regenerate the paper's figures and tables from nothing (called
-# by `make paper`).  Each scenario is run on the paper's mesh (16 beam
-# elements) and on a refined one (64) to show what the mesh does.
+# by `make paper`).  The answers are computed on the recommended mesh
+# (models/benchmark/S*_graded24.cfg: 24 elements graded from 2 m ends,
+# docs/results.md "Mesh convergence"); the paper's mesh (16 uniform
+# elements) is kept beside it where it differs, and the statics also on 64.
 #
 # Everything goes to ONE directory, $PAPER_OUT (default out/paper, ignored by
 # git); `make publish` copies it into results/, the tracked copy docs/ links.
@@ -45,8 +47,10 @@ for s in S1 S3; do
   done
 done
 for s in S1 S2 S3; do
-  say "growth rate along the static branch of $s, W = 0..30 m/s"
+  say "growth rate along the static branch of $s, W = 0..30 m/s (16 elements and the recommended mesh)"
   "$GALLOP" stability "models/benchmark/$s.cfg" --wind-range 0:30:0.25 --out "$out/stability_$s.csv" > /dev/null
+  "$GALLOP" stability "models/benchmark/${s}_graded24.cfg" --wind-range 0:30:0.25 \
+    --out "$out/stability_${s}_graded24.csv" > /dev/null
   say "onset and restabilization speeds of $s (NLopt)"
   "$GALLOP" onset "models/benchmark/$s.cfg" --wind-range 0:30 --out "$out/onset_$s.csv" > "$tmp/onset_$s.txt"
   say "onset and restabilization speeds of $s on the recommended mesh (NLopt)"
@@ -60,6 +64,8 @@ done
                    /^onset = none/ { printf "%s,none,,\n", s }' "$tmp/onset_$s.txt"
   done
 } > "$out/onset_table.csv"
+say "onset maps of S3 over ice angle x eccentricity and over yaw (scripts/onset_map.sh, gallop study)"
+GALLOP="$GALLOP" scripts/onset_map.sh "$out"
 say "integrators: work-precision comparison on S1 at 10 m/s (60 s, rotary inertia 2e-3)"
 "$GALLOP" compare models/benchmark/S1.cfg --wind 10 --duration 60 --rotary-inertia 2e-3 \
   --out "$out/compare_S1_W10.csv" > /dev/null
@@ -68,10 +74,33 @@ say "integrators: the same on the recommended mesh (S1_graded24)"
   --out "$out/compare_S1_graded24_W10.csv" > /dev/null
 # Figure 4 and the paper's comparison (issue 6): settled galloping amplitude
 # at l/4 against W, each speed started from the previous one, up then back
-# down (gallop sweep, IDA).  S2 and S3 do not gallop with the representative
-# coefficients, so S3 is also swept at its worst ice angle (the angle that
-# minimizes its linear onset, docs/stability.md).  Two jobs, for 2 cores.
-S3_WORST_ANGLE=77.26
+# down (gallop sweep, IDA), on the recommended mesh, and S1 also on the
+# paper's 16 elements.  S2 and S3 do not gallop with the representative
+# coefficients, so S3 is also swept at its worst ice angle: the angle that
+# minimizes its linear onset on the recommended mesh, the onset map's best
+# angle refined within +-5 deg (NLopt, docs/stability.md; a search over the
+# whole circle misses the narrow galloping windows of this mesh).  Two jobs,
+# for 2 cores.
+S3_WORST_ANGLE=
+if [ -s "$out/S3_worst_ice_angle_map.txt" ]; then
+  a0=$(cat "$out/S3_worst_ice_angle_map.txt")
+  say "worst ice angle of S3 on the recommended mesh, near the map's $a0 deg (gallop onset --worst-ice-angle)"
+  "$GALLOP" onset models/benchmark/S3_graded24.cfg --worst-ice-angle --angle-range "$((a0 - 5)):$((a0 + 5))" \
+    --global-evals 8 --local-evals 8 --wind-range 0:30:0.5 \
+    --out "$tmp/onset_S3_worst_search.csv" --angles-out "$out/worst_ice_angle_S3_graded24.csv" > "$tmp/onset_S3_worst.txt"
+  S3_WORST_ANGLE=$(awk '/^worst_ice_angle = [-0-9]/ { printf "%.2f", $3 }' "$tmp/onset_S3_worst.txt")
+fi
+if [ -n "$S3_WORST_ANGLE" ]; then
+  echo "$S3_WORST_ANGLE" > "$out/S3_worst_ice_angle.txt"
+  say "worst ice angle of S3: $S3_WORST_ANGLE deg; its onset and restabilization there (NLopt)"
+  "$GALLOP" onset models/benchmark/S3_graded24.cfg --set ice.angle="$S3_WORST_ANGLE" --wind-range 0:30 \
+    --out "$out/onset_S3_worst_graded24.csv" > "$tmp/onset_S3_worst_at.txt"
+  # the sweep brackets the linear onset: from 2 m/s below it to 5 m/s above
+  w0=$(awk '/^onset = [0-9]/ { printf "%d", $3 - 2; exit }' "$tmp/onset_S3_worst_at.txt")
+  S3_WORST_RANGE="$(( w0 < 0 ? 0 : w0 )):$(( w0 + 7 )):0.5"
+else
+  say "S3 gallops at no ice angle of the map: no sweep at a worst angle"
+fi
 sweep_one() {  # tag model range [extra options...]
   local tag=$1 model=$2 range=$3; shift 3
   say "Figure 4: amplitude sweep of $tag, W = $range m/s, up and down"
@@ -79,16 +108,15 @@ sweep_one() {  # tag model range [extra options...]
     --out "$out/fig4_$tag.csv" --trajectory "$out/fig4_${tag}_traj.csv" > "$tmp/sweep_$tag.txt"
   say "Figure 4: $tag done ($(grep -c ',periodic$' "$out/fig4_$tag.csv") periodic, $(grep -c ',rest$' "$out/fig4_$tag.csv") at rest)"
 }
-say "linear onset of S3 at the ice angle $S3_WORST_ANGLE deg (NLopt)"
-"$GALLOP" onset models/benchmark/S3.cfg --set ice.angle=$S3_WORST_ANGLE --wind-range 0:30 \
-  --out "$tmp/onset_S3_worst.csv" > "$tmp/onset_S3_worst.txt"
 sweep_start=$(date +%s)
-( sweep_one S1 models/benchmark/S1.cfg 0:25:1
-  sweep_one S1_graded24 models/benchmark/S1_graded24.cfg 0:25:1 ) &
+( sweep_one S1_graded24 models/benchmark/S1_graded24.cfg 0:25:1
+  sweep_one S1 models/benchmark/S1.cfg 0:25:1 ) &
 job1=$!
-( sweep_one S3_worst models/benchmark/S3.cfg 8:15:0.5 --set ice.angle=$S3_WORST_ANGLE --t-max 1500
-  sweep_one S2 models/benchmark/S2.cfg 0:25:1
-  sweep_one S3 models/benchmark/S3.cfg 0:25:1 ) &
+( if [ -n "$S3_WORST_ANGLE" ]; then
+    sweep_one S3_worst_graded24 models/benchmark/S3_graded24.cfg "$S3_WORST_RANGE" --set ice.angle="$S3_WORST_ANGLE" --t-max 1500
+  fi
+  sweep_one S2_graded24 models/benchmark/S2_graded24.cfg 0:25:1
+  sweep_one S3_graded24 models/benchmark/S3_graded24.cfg 0:25:1 ) &
 job2=$!
 wait "$job1"
 wait "$job2"
@@ -99,10 +127,12 @@ wait "$job2"
 # them; the linear onset and restabilization beside them.
 {
   echo "case,eccentricity_mm,aero_moment,ice_angle_deg,critical_speed,linear_onset,first_stable_galloping,last_stable_galloping,stable_galloping_range,max_amplitude,max_amplitude_wind,linear_restabilization"
-  for c in "S1,0,no,0" "S1_graded24,0,no,0" "S2,1.68,yes,0" "S3,1.68,no,0" "S3_worst,1.68,no,$S3_WORST_ANGLE"; do
+  for c in "S1,0,no,0" "S1_graded24,0,no,0" "S2_graded24,1.68,yes,0" "S3_graded24,1.68,no,0" \
+           "S3_worst_graded24,1.68,no,$S3_WORST_ANGLE"; do
     tag=${c%%,*}
+    [ -f "$out/fig4_$tag.csv" ] || continue
     case $tag in
-      S3_worst) lin=$(awk '/^onset = [0-9]/ && !o { o = $3 } /^restabilization = [0-9]/ && !r { r = $3 } END { printf "%s,%s", o, r }' "$tmp/onset_S3_worst.txt") ;;
+      S3_worst_graded24) lin=$(awk '/^onset = [0-9]/ && !o { o = $3 } /^restabilization = [0-9]/ && !r { r = $3 } END { printf "%s,%s", o, r }' "$tmp/onset_S3_worst_at.txt") ;;
       *) lin=$(awk -F, -v s="$tag" '$1 == s && $2 == "onset" && !o { o = $3 } $1 == s && $2 == "restabilization" && !r { r = $3 } END { printf "%s,%s", o, r }' "$out/onset_table.csv") ;;
     esac
     awk -F, -v c="$c" -v lin="$lin" 'NR > 1 && $2 == "up" && $7 != "rest" && crit == "" { crit = $1 }
