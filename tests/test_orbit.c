@@ -366,7 +366,7 @@ Test(orbit, settling_start_stops_at_t_max, .timeout = 60)
   model_free(m);
 }
 
-static double summary_value(const char *path, const char *key)
+double orbit_test_summary(const char *path, const char *key)
 {
   FILE *f = fopen(path, "r");
   cr_assert_not_null(f, "no summary %s", path);
@@ -395,8 +395,8 @@ Test(orbit, cli_envelope_and_vtk_of_one_period, .timeout = 120)
   snprintf(cmd, sizeof cmd, "build/gallop orbit %s --wind 12.24 --samples 64 --envelope %s --vtk %s > %s", cfg, env,
            dir, sum);
   cr_assert_eq(system(cmd), 0, "failed: %s", cmd);
-  const double A = summary_value(sum, "amplitude_quarter"), Ay = summary_value(sum, "amplitude_quarter_y");
-  const double Az = summary_value(sum, "amplitude_quarter_z");
+  const double A = orbit_test_summary(sum, "amplitude_quarter"), Ay = orbit_test_summary(sum, "amplitude_quarter_y");
+  const double Az = orbit_test_summary(sum, "amplitude_quarter_z");
   FILE *f = fopen(env, "r");
   cr_assert_not_null(f, "no envelope %s", env);
   char line[1024];

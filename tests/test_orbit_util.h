@@ -16,4 +16,8 @@ void orbit_test_model_file(const char *path, int elements, double ratio, double 
 /* The linear onset speed (tolerance 1e-5 m/s) and its mode's frequency. */
 double orbit_test_onset(gallop_model *m, double *freq_hz);
 
+/* The value of `key = value ...` in a command's summary (the last such
+ * line; fails the test without one). */
+double orbit_test_summary(const char *path, const char *key);
+
 #endif

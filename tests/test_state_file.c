@@ -233,48 +233,57 @@ Test(state_file, malformed_refused_naming_the_line, .timeout = 60)
 
 /* ---- the starts, through the commands ----------------------------------- */
 
-static double summary(const char *path, const char *key)
+#define TOLS "--rtol 1e-10 --atol 1e-12 --ftol 1e-7 --samples 128"
+
+/* The files of a test: the model, a state, a summary, another summary, a CSV. */
+typedef struct { char cfg[256], st[256], sum[256], sum2[256], csv[256]; } test_files;
+
+/* The test model written to f->cfg and its orbit at 12.24 m/s saved to
+ * f->st by `gallop orbit --state-out` (summary in f->sum). */
+static void saved_orbit(const char *tag, test_files *f)
 {
-  FILE *f = fopen(path, "r");
-  cr_assert_not_null(f, "no summary %s", path);
-  char line[1024], k[128];
-  double v = NAN, t;
-  while (fgets(line, sizeof line, f))
-    if (sscanf(line, "%127s = %lf", k, &t) == 2 && !strcmp(k, key)) v = t;
-  fclose(f);
-  cr_assert(!isnan(v), "no '%s' in %s", key, path);
-  return v;
+  char cmd[2048], what[64];
+  const char *ext[5] = { "cfg", "state", "txt", "2.txt", "csv" };
+  char *dst[5] = { f->cfg, f->st, f->sum, f->sum2, f->csv };
+  for (int k = 0; k < 5; k++) {
+    snprintf(what, sizeof what, "%s.%s", tag, ext[k]);
+    tmp_path(dst[k], sizeof f->cfg, what);
+  }
+  orbit_test_model_file(f->cfg, 8, 0.05, 0.3, "den_hartog.csv");
+  snprintf(cmd, sizeof cmd, "build/gallop orbit %s --wind 12.24 " TOLS " --state-out %s > %s", f->cfg, f->st, f->sum);
+  cr_assert_eq(system(cmd), 0, "failed: %s", cmd);
 }
 
-#define TOLS "--rtol 1e-10 --atol 1e-12 --ftol 1e-7 --samples 128"
+static void remove_files(const test_files *f)
+{
+  remove(f->cfg);
+  remove(f->st);
+  remove(f->sum);
+  remove(f->sum2);
+  remove(f->csv);
+}
 
 /* `gallop orbit --state-out`, then `--from-run` on that file: the same
  * orbit (period 1e-9, amplitude 1e-7 relative) in at most 2 Newton
  * iterations. */
 Test(state_file, orbit_saved_and_solved_again, .timeout = 120)
 {
-  char cfg[256], st[256], s1[256], s2[256], cmd[2048];
-  tmp_path(cfg, sizeof cfg, "orbit.cfg");
-  tmp_path(st, sizeof st, "orbit.state");
-  tmp_path(s1, sizeof s1, "orbit1.txt");
-  tmp_path(s2, sizeof s2, "orbit2.txt");
-  orbit_test_model_file(cfg, 8, 0.05, 0.3, "den_hartog.csv");
-  snprintf(cmd, sizeof cmd, "build/gallop orbit %s --wind 12.24 " TOLS " --state-out %s > %s", cfg, st, s1);
-  cr_assert_eq(system(cmd), 0, "failed: %s", cmd);
+  char cmd[2048];
+  test_files tf;
+  saved_orbit("orbit", &tf);
+  const char *cfg = tf.cfg, *st = tf.st, *s1 = tf.sum, *s2 = tf.sum2;
   snprintf(cmd, sizeof cmd, "build/gallop orbit %s --from-run %s " TOLS " > %s", cfg, st, s2);
   cr_assert_eq(system(cmd), 0, "failed: %s", cmd);
-  const double T1 = summary(s1, "period"), T2 = summary(s2, "period"), n1 = summary(s1, "newton_iterations");
-  const double A1 = summary(s1, "amplitude_quarter"), A2 = summary(s2, "amplitude_quarter");
-  const double n2 = summary(s2, "newton_iterations"), W2 = summary(s2, "wind_speed");
+  const double T1 = orbit_test_summary(s1, "period"), T2 = orbit_test_summary(s2, "period");
+  const double n1 = orbit_test_summary(s1, "newton_iterations");
+  const double A1 = orbit_test_summary(s1, "amplitude_quarter"), A2 = orbit_test_summary(s2, "amplitude_quarter");
+  const double n2 = orbit_test_summary(s2, "newton_iterations"), W2 = orbit_test_summary(s2, "wind_speed");
   cr_log_info("saved: T %.9g A %.9g (%g iterations); again: T %.9g A %.9g (%g iterations)", T1, A1, n1, T2, A2, n2);
   cr_assert(W2 == 12.24, "--from-run took W = %g, not the file's 12.24", W2);
   cr_assert(n2 <= 2, "%g Newton iterations from the saved orbit", n2);
   cr_assert(fabs(T2 - T1) <= 1e-9 * T1, "period %g against %g", T2, T1);
   cr_assert(fabs(A2 - A1) <= 1e-7 * A1, "amplitude %g against %g", A2, A1);
-  remove(s1);
-  remove(s2);
-  remove(st);
-  remove(cfg);
+  remove_files(&tf);
 }
 
 /* The branch from a saved orbit: --direction down goes down in W, up goes
@@ -282,14 +291,10 @@ Test(state_file, orbit_saved_and_solved_again, .timeout = 120)
  * at their W from its own start (period 1e-6, amplitude 1e-4 relative). */
 Test(state_file, branch_from_orbit_both_directions, .timeout = 240)
 {
-  char cfg[256], st[256], sum[256], csv[256], cmd[2048];
-  tmp_path(cfg, sizeof cfg, "branch.cfg");
-  tmp_path(st, sizeof st, "branch.state");
-  tmp_path(sum, sizeof sum, "branch.txt");
-  tmp_path(csv, sizeof csv, "branch.csv");
-  orbit_test_model_file(cfg, 8, 0.05, 0.3, "den_hartog.csv");
-  snprintf(cmd, sizeof cmd, "build/gallop orbit %s --wind 12.24 " TOLS " --state-out %s > %s", cfg, st, sum);
-  cr_assert_eq(system(cmd), 0, "failed: %s", cmd);
+  char cmd[2048];
+  test_files tf;
+  saved_orbit("branch", &tf);
+  const char *cfg = tf.cfg, *st = tf.st, *sum = tf.sum, *csv = tf.csv;
   for (int dir = -1; dir <= 1; dir += 2) {
     snprintf(cmd, sizeof cmd, "build/gallop branch %s --from-orbit %s --direction %s --max-points 3 %s --out %s > %s",
              cfg, st, dir < 0 ? "down" : "up", "--rtol 1e-10 --atol 1e-12 --ftol 1e-7", csv, sum);
@@ -317,15 +322,12 @@ Test(state_file, branch_from_orbit_both_directions, .timeout = 240)
       snprintf(cmd, sizeof cmd, "build/gallop orbit %s --wind %.10g --rtol 1e-10 --atol 1e-12 --ftol 1e-7 > %s", cfg,
                W[k], s2);
       cr_assert_eq(system(cmd), 0, "failed: %s", cmd);
-      const double Td = summary(s2, "period"), Ad = summary(s2, "amplitude_quarter");
+      const double Td = orbit_test_summary(s2, "period"), Ad = orbit_test_summary(s2, "amplitude_quarter");
       cr_log_info("  W %.6f: branch T %.9g A %.9g, direct T %.9g A %.9g", W[k], T[k], A[k], Td, Ad);
       cr_assert(fabs(T[k] - Td) <= 1e-6 * Td, "W = %g: branch period %g, direct %g", W[k], T[k], Td);
       cr_assert(fabs(A[k] - Ad) <= 1e-4 * Ad, "W = %g: branch amplitude %g, direct %g", W[k], A[k], Ad);
       remove(s2);
     }
   }
-  remove(csv);
-  remove(sum);
-  remove(st);
-  remove(cfg);
+  remove_files(&tf);
 }
