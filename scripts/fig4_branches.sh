@@ -35,10 +35,11 @@ tmp=$(mktemp -d "$out/tmp/branches.XXXXXX")   # one per call: parts may run side
 
 S1=models/benchmark/S1_graded24.cfg
 S3=models/benchmark/S3_graded24.cfg
-# The ice angle minimizing S3's linear onset on THIS mesh, from
-#   gallop onset models/benchmark/S3_graded24.cfg --worst-ice-angle --angle-range 60:100 --wind-range 0:30
+# The ice angle minimizing S3's linear onset on THIS mesh: paper.sh's search
+# (S3_worst_ice_angle.txt), else 74.49 deg from
+#   gallop onset models/benchmark/S3_graded24.cfg --worst-ice-angle --angle-range 60:100 --global-evals 12 --wind-range 0:30
 # (docs/results.md, "The branches"; 77.26 deg on the paper's 16 elements).
-S3_WORST_ANGLE_G24=${S3_WORST_ANGLE_G24:-74.49}
+S3_WORST_ANGLE_G24=${S3_WORST_ANGLE_G24:-$(cat "$out/S3_worst_ice_angle.txt" 2> /dev/null || echo 74.49)}
 LARGE_W=${LARGE_W:-10}
 # The default IDAS tolerances (rtol 1e-9, atol 1e-11): with rtol 1e-7 /
 # atol 1e-9 the sensitivities (not in the error test) gave a multiplier of
