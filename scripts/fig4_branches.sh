@@ -75,12 +75,13 @@ for part in $parts; do
       fi
       timed S1_graded24_orbit_W$LARGE_W "$GALLOP" orbit "$S1" --wind "$LARGE_W" --state-out "$tmp/orbit_W$LARGE_W.state" \
         > "$out/fig4_orbit_S1_graded24_W$LARGE_W.txt"
-      for dir in down up; do
+      for dir in down up; do   # side by side
         range=$([ $dir = down ] && echo 0:$LARGE_W || echo $LARGE_W:25)
         timed S1_graded24_large_$dir "$GALLOP" branch "$S1" --from-orbit "$tmp/orbit_W$LARGE_W.state" --direction $dir \
           --wind-range "$range" "${BRANCH_OPTS[@]}" \
-          --out "$out/fig4_branch_S1_graded24_large_$dir.csv" > "$out/fig4_branch_S1_graded24_large_$dir.txt" || true
-      done ;;
+          --out "$out/fig4_branch_S1_graded24_large_$dir.csv" > "$out/fig4_branch_S1_graded24_large_$dir.txt" || true &
+      done
+      wait ;;
     s3)
       timed S3_graded24_worst "$GALLOP" branch "$S3" --set ice.angle="$S3_WORST_ANGLE_G24" --wind-range 0:25 \
         "${BRANCH_OPTS[@]}" --out "$out/fig4_branch_S3_graded24_worst.csv" > "$out/fig4_branch_S3_graded24_worst.txt" || true ;;

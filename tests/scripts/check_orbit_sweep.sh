@@ -8,21 +8,24 @@
 # (rtol 1e-6) from the least stable mode until the cycle detector calls it
 # periodic.  The sweep must truly settle: the orbit's slowest multiplier
 # there is about 0.996 (a deviation decays by e over ~250 periods), so the
-# Fig. 4 test (5 cycles, 2e-3) stops short; here 10 cycles within 1e-4 and
-# up to 8000 s (SWEEP_OPTS overrides them: the Fig. 4 settings on S1.cfg,
-# 16 elements, leave the sweep 1.4 % above its orbit and this check fails).
-# Cost: about 75 s CPU per speed.
+# Fig. 4 test (5 cycles, 2e-3) may stop short (the downward Fig. 4 sweep on
+# 16 elements is 1.4 % above its orbit at 10 m/s, docs/orbits.md section 8);
+# here 10 cycles within 1e-4 and up to 8000 s.  SWEEP_OPTS and ORBIT_OPTS
+# override the options (ORBIT_OPTS="--samples 8", an amplitude measured on
+# too few samples of the period, fails the check).
+# Cost: about 40 s CPU per speed (24 elements).
 set -euo pipefail
 gallop=${1:?usage: check_orbit_sweep.sh GALLOP}
 model=${MODEL:-models/benchmark/S1_graded24.cfg}
 winds=${WINDS:-10}
 read -r -a sweep_opts <<< "${SWEEP_OPTS:---tol 1e-4 --cycles 10 --t-max 8000}"
+read -r -a orbit_opts <<< "${ORBIT_OPTS:-}"
 tol=0.005
 tmp=$(mktemp -d /tmp/gallop_check_orbit_sweep.XXXXXX)
 trap 'rm -rf "$tmp"' EXIT
 fail=0
 for w in $winds; do
-  if ! "$gallop" orbit "$model" --wind "$w" > "$tmp/orbit.txt" 2> "$tmp/orbit.err"; then
+  if ! "$gallop" orbit "$model" --wind "$w" "${orbit_opts[@]}" > "$tmp/orbit.txt" 2> "$tmp/orbit.err"; then
     echo "check_orbit_sweep: FAILED: gallop orbit $model --wind $w did not converge:"; sed 's/^/  /' "$tmp/orbit.err"
     fail=1; continue
   fi
