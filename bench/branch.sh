@@ -10,13 +10,15 @@
 # branch's own time split (integration, sensitivities, linear algebra: wall
 # seconds as `gallop branch` prints them), its points and last W.
 # Writes bench/branch_results.csv (metric,value,unit) and prints it.
-# MODEL defaults to the recommended mesh (S1_graded24); one core each
+# MODEL defaults to the recommended mesh (S1_graded24; BENCH_BRANCH_MODEL and
+# BENCH_BRANCH_ARGS choose another, docs/performance.md section 10); one core each
 # (taskset -c 0), one after the other.  Slow: tens of minutes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 GALLOP=${GALLOP:-build/gallop}
 MODEL=${BENCH_BRANCH_MODEL:-models/benchmark/S1_graded24.cfg}
 out=${BENCH_BRANCH_OUT:-bench/branch_results.csv}
+read -r -a extra <<< "${BENCH_BRANCH_ARGS:-}"   # e.g. --set cable.elements=8, given to both commands
 tmp=$(mktemp -d /tmp/gallop_branch_bench.XXXXXX)
 trap 'rm -rf "$tmp"' EXIT
 rows=()
@@ -25,9 +27,9 @@ cpu() { awk '{ printf "%.1f", $1 + $2 }' "$1"; }
 pin=(); command -v taskset > /dev/null && pin=(taskset -c 0)
 
 /usr/bin/time -f '%U %S' -o "$tmp/sweep.time" "${pin[@]}" "$GALLOP" sweep "$MODEL" --wind-range 0:25:1 \
-  --direction both --out "$tmp/sweep.csv" > "$tmp/sweep.txt"
+  --direction both "${extra[@]}" --out "$tmp/sweep.csv" > "$tmp/sweep.txt"
 /usr/bin/time -f '%U %S' -o "$tmp/branch.time" "${pin[@]}" "$GALLOP" branch "$MODEL" --wind-range 0:25 \
-  --step 4 --max-step 32 --bisections 3 --max-points 90 --out "$tmp/branch.csv" > "$tmp/branch.txt" || true  # a loss of convergence still counts
+  --step 4 --max-step 32 --bisections 3 --max-points 90 "${extra[@]}" --out "$tmp/branch.csv" > "$tmp/branch.txt" || true  # a loss of convergence still counts
 ts=$(cpu "$tmp/sweep.time") tb=$(cpu "$tmp/branch.time")
 row model "$MODEL" ""
 row sweep_both_0_25_cpu "$ts" s
