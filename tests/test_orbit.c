@@ -23,78 +23,18 @@
 #include "test_orbit_util.h"
 #include "test_util.h"
 
-void orbit_test_model_file(const char *path, int elements, double ratio, double diameter, const char *table)
-{
-  const char *src = "models/verification/den_hartog_taut.cfg";
-  FILE *in = fopen(src, "r");
-  cr_assert_not_null(in, "cannot read %s", src);
-  char cwd[1024];
-  cr_assert_not_null(getcwd(cwd, sizeof cwd));
-  FILE *out = fopen(path, "w");
-  cr_assert_not_null(out, "cannot write %s", path);
-  char line[1024];
-  int hits = 0;
-  while (fgets(line, sizeof line, in)) {
-    if (strstr(line, "diameter = 0.03;")) { fprintf(out, "  diameter = %.17g;\n", diameter); hits++; }
-    else if (strstr(line, "ratio = 0.005;")) { fprintf(out, "  ratio = %.17g;\n", ratio); hits++; }
-    else if (strstr(line, "elements           = 16;")) { fprintf(out, "  elements = %d;\n", elements); hits++; }
-    else if (strstr(line, "elements = 8;")) { fprintf(out, "  elements = %d;\n", elements / 2); hits++; }
-    else if (strstr(line, "table    = \"../aero/den_hartog.csv\";")) {
-      fprintf(out, "  table = \"%s/models/aero/%s\";\n", cwd, table);
-      hits++;
-    } else
-      fputs(line, out);
-  }
-  fclose(in);
-  fclose(out);
-  cr_assert(hits == 5, "den_hartog_taut.cfg changed: edit orbit_test_model_file()");
-}
-
-gallop_model *orbit_test_model(int elements, double ratio, double diameter, const char *table)
-{
-  char path[256];
-  snprintf(path, sizeof path, "/tmp/gallop_test_orbit_%ld_%d.cfg", (long)getpid(), elements);
-  orbit_test_model_file(path, elements, ratio, diameter, table);
-  gallop_model *m = tu_read(path);
-  remove(path);
-  return m;
-}
-
-double orbit_test_onset(gallop_model *m, double *freq_hz)
-{
-  char err[1024];
-  stability_ctx *c = stability_create(m, err, sizeof err);
-  cr_assert_not_null(c, "%s", err);
-  onset_options o;
-  onset_options_default(&o);
-  o.A = 2.0;
-  o.B = 14.0;
-  o.step = 0.5;
-  o.tol = 1e-5;
-  onset_result res;
-  cr_assert_eq(onset_find(c, &o, &res), 0, "%s", c->err);
-  double W = NAN;
-  for (int k = 0; k < res.ncross; k++)
-    if (res.cross[k].onset) { W = res.cross[k].W; *freq_hz = res.cross[k].freq_hz; break; }
-  onset_result_free(&res);
-  stability_free(c);
-  cr_assert(!isnan(W), "no linear onset in 8..14 m/s");
-  return W;
-}
-
 /* M from the sensitivities against (phi(x + h e_j) - phi(x - h e_j)) / 2h,
  * and d phi / dW against the same in W, at a point that is not on an orbit
  * (the flow map's derivative is checked, not a property of orbits). */
 Test(orbit, monodromy_against_central_differences, .timeout = 120)
 {
-  gallop_model *m = orbit_test_model(8, 0.05, 0.3, "den_hartog.csv");
+  gallop_model *m = orbit_test_den_hartog("den_hartog.csv");
   orbit_options o;
   orbit_options_default(&o);
   o.rtol = 1e-10;
   o.atol = 1e-12;
   char err[1024];
-  orbit_ctx *c = orbit_create(m, &o, err, sizeof err);
-  cr_assert_not_null(c, "%s", err);
+  orbit_ctx *c = orbit_test_ctx(m, &o);
   const double W = 11.5;
   const int nd = c->nd;
   double *x = malloc(nd * sizeof *x), *xp = malloc(nd * sizeof *xp), *xm = malloc(nd * sizeof *xm);
@@ -167,7 +107,7 @@ static int keep_last(void *ctx, double t, const double *y)
  * `gallop run`'s integrator (dyn_run, IDA) from its state come back to it. */
 Test(orbit, converged_orbit_trivial_multiplier_and_twenty_periods, .timeout = 180)
 {
-  gallop_model *m = orbit_test_model(8, 0.05, 0.3, "den_hartog.csv");
+  gallop_model *m = orbit_test_den_hartog("den_hartog.csv");
   double f;
   const double Wcr = orbit_test_onset(m, &f);
   orbit_options o;
@@ -176,19 +116,14 @@ Test(orbit, converged_orbit_trivial_multiplier_and_twenty_periods, .timeout = 18
   o.atol = 1e-12;
   o.ftol = 1e-7;
   char err[1024];
-  orbit_ctx *c = orbit_create(m, &o, err, sizeof err);
-  cr_assert_not_null(c, "%s", err);
+  orbit_ctx *c = orbit_test_ctx(m, &o);
   const double W = 1.1 * Wcr;
   const int nd = c->nd;
-  double *x = malloc(nd * sizeof *x), T;
-  sweep_state st;
-  cr_assert_eq(orbit_start_settle(c, W, x, &T, &st, err, sizeof err), 0, "%s", err);
   orbit_solution sol;
-  cr_assert_eq(orbit_solve(c, W, x, T, &sol), 0, "%s", sol.why);
+  orbit_measures om;
+  orbit_test_settled(c, W, &sol, &om);
   floquet_result fl;
   cr_assert_eq(floquet_compute(nd, sol.M, &fl, err, sizeof err), 0, "%s", err);
-  orbit_measures om;
-  cr_assert_eq(orbit_measure(c, sol.x, sol.T, W, &om, NULL, NULL, err, sizeof err), 0, "%s", err);
   cr_log_info("W = %.4f: T = %.6f s (mode %.6f s), A = %.5f m, %d iterations, residual %.2e, trivial %.2e, "
               "max other %.6f", W, sol.T, 1.0 / f, om.amplitude_quarter, sol.newton_iters, sol.residual,
               fl.trivial_distance, fl.max_modulus);
@@ -220,7 +155,7 @@ Test(orbit, converged_orbit_trivial_multiplier_and_twenty_periods, .timeout = 18
   cr_log_info("after 20 periods: largest translation change %.3g m (amplitude %.4f m)", dev, om.amplitude_quarter);
   cr_assert(dev < 1e-6 * om.amplitude_quarter, "20 periods moved the state by %g m", dev);
   dyn_problem_free(&p);
-  free(y); free(qd); free(yend); free(x);
+  free(y); free(qd); free(yend);
   floquet_free(&fl);
   orbit_solution_free(&sol);
   orbit_free(c);
@@ -257,14 +192,12 @@ static int log_point(void *ctx, const branch_point *p)
  * (fitted exponent 0.5 +- 0.02), and the period of the critical mode. */
 Test(orbit, den_hartog_branch_from_the_hopf_point, .timeout = 240)
 {
-  gallop_model *m = orbit_test_model(8, 0.05, 0.3, "den_hartog.csv");
+  gallop_model *m = orbit_test_den_hartog("den_hartog.csv");
   double f;
   const double Wcr = orbit_test_onset(m, &f);
   orbit_options o;
   orbit_options_default(&o);
-  char err[1024];
-  orbit_ctx *c = orbit_create(m, &o, err, sizeof err);
-  cr_assert_not_null(c, "%s", err);
+  orbit_ctx *c = orbit_test_ctx(m, &o);
   branch_options bo;
   branch_options_default(&bo);
   bo.A = 8.0;
@@ -307,14 +240,12 @@ Test(orbit, den_hartog_branch_from_the_hopf_point, .timeout = 240)
  * passes +1, and is stable beyond it. */
 Test(orbit, subcritical_branch_turns_at_a_fold, .timeout = 300)
 {
-  gallop_model *m = orbit_test_model(8, 0.05, 0.3, "subcritical.csv");
+  gallop_model *m = orbit_test_den_hartog("subcritical.csv");
   double f;
   const double Wh = orbit_test_onset(m, &f);
   orbit_options o;
   orbit_options_default(&o);
-  char err[1024];
-  orbit_ctx *c = orbit_create(m, &o, err, sizeof err);
-  cr_assert_not_null(c, "%s", err);
+  orbit_ctx *c = orbit_test_ctx(m, &o);
   branch_options bo;
   branch_options_default(&bo);
   bo.A = 2.0;
@@ -349,13 +280,12 @@ Test(orbit, subcritical_branch_turns_at_a_fold, .timeout = 300)
  * the same start settles, `periodic`, in the test above). */
 Test(orbit, settling_start_stops_at_t_max, .timeout = 60)
 {
-  gallop_model *m = orbit_test_model(8, 0.05, 0.3, "den_hartog.csv");
+  gallop_model *m = orbit_test_den_hartog("den_hartog.csv");
   orbit_options o;
   orbit_options_default(&o);
   o.t_max = 2.0;
   char err[1024] = "";
-  orbit_ctx *c = orbit_create(m, &o, err, sizeof err);
-  cr_assert_not_null(c, "%s", err);
+  orbit_ctx *c = orbit_test_ctx(m, &o);
   double *x = malloc(c->nd * sizeof *x), T = NAN;
   sweep_state st = SWEEP_PERIODIC;
   const int rc = orbit_start_settle(c, 12.24, x, &T, &st, err, sizeof err);
@@ -391,7 +321,7 @@ Test(orbit, cli_envelope_and_vtk_of_one_period, .timeout = 120)
   snprintf(cfg, sizeof cfg, "%s.cfg", dir);
   snprintf(sum, sizeof sum, "%s.txt", dir);
   snprintf(env, sizeof env, "%s_env.csv", dir);
-  orbit_test_model_file(cfg, 8, 0.05, 0.3, "den_hartog.csv");
+  orbit_test_model_file(cfg, 8, 0.05, 0.3, "den_hartog.csv");   /* orbit_test_den_hartog's model */
   snprintf(cmd, sizeof cmd, "build/gallop orbit %s --wind 12.24 --samples 64 --envelope %s --vtk %s > %s", cfg, env,
            dir, sum);
   cr_assert_eq(system(cmd), 0, "failed: %s", cmd);

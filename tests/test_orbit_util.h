@@ -4,6 +4,7 @@
 #ifndef GALLOP_TEST_ORBIT_UTIL_H
 #define GALLOP_TEST_ORBIT_UTIL_H
 
+#include "analysis/orbit_shoot.h"
 #include "model/model.h"
 
 /* den_hartog_taut.cfg with elements beam elements (aero elements
@@ -15,5 +16,16 @@ void orbit_test_model_file(const char *path, int elements, double ratio, double 
 
 /* The linear onset speed (tolerance 1e-5 m/s) and its mode's frequency. */
 double orbit_test_onset(gallop_model *m, double *freq_hz);
+
+/* The fast variant of the orbit tests: 8 elements, damping ratio 5 %,
+ * D = 0.3 m (onset unchanged, growth and decay 10 times faster). */
+gallop_model *orbit_test_den_hartog(const char *table);
+
+/* orbit_create, asserted. */
+orbit_ctx *orbit_test_ctx(gallop_model *m, const orbit_options *o);
+
+/* The orbit at W from the settling start (IDA until the sweep's cycle
+ * detector calls it periodic), Newton, and its measures; asserted. */
+void orbit_test_settled(orbit_ctx *c, double W, orbit_solution *sol, orbit_measures *om);
 
 #endif
