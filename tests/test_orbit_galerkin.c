@@ -37,10 +37,11 @@
  * table) are read from the model.
  *
  * The along-wind companion b is needed: the drag's second harmonic drives
- * it at 2 omega and its velocity enters f_z (d f_z / d v_y = -q v_z (C_L' +
- * ...)), a cubic-order term of the energy balance like the lift curve's own
- * saturation.  Without it the reference is 1.9-5.8 % above gallop (logged);
- * with it, 0.4-0.7 %.
+ * it at 2 omega and its velocity enters f_z (for this table d f_z / d v_y = -q v_z / 2 at small
+ * angles), a cubic-order term of the energy balance like the lift curve's own
+ * saturation.  Without it the reference is 1.9-5.5 % above gallop (logged);
+ * with it, 0.35-0.74 % above.  The test also bounds the period (0.5 %;
+ * measured 0.05-0.07 %), which checks the stretching term.
  */
 #include <criterion/criterion.h>
 #include <gsl/gsl_integration.h>
@@ -312,9 +313,10 @@ Test(orbit_galerkin, den_hartog_amplitudes_against_harmonic_balance, .timeout = 
     orbit_test_settled(c, W, &sol, &om);
     const double dA = om.amplitude_quarter / Aref - 1.0, dT = sol.T / Tref - 1.0;
     cr_log_info("W = %.4f m/s (%.2f W_cr): gallop A = %.6f m, T = %.6f s; reference A = %.6f m (%+.2f %%), T = %.6f s "
-                "(%+.3f %%), along-wind B0 %.4f m, 2w %.5f m (l/2); across-wind mode alone A = %.6f m (%+.2f %%)",
-                W, factor[k], om.amplitude_quarter, sol.T, Aref, 100 * dA, Tref, 100 * dT, u[2], hypot(u[3], u[4]),
-                A1, 100 * (om.amplitude_quarter / A1 - 1.0));
+                "(%+.3f %%); along-wind at l/4: gallop %.5f m, reference %.5f m (2w), mean %.4f m; across-wind mode alone "
+                "A = %.6f m (%+.2f %%)",
+                W, factor[k], om.amplitude_quarter, sol.T, Aref, 100 * dA, Tref, 100 * dT, om.amplitude_quarter_y,
+                phi_q * hypot(u[3], u[4]), phi_q * u[2], A1, 100 * (om.amplitude_quarter / A1 - 1.0));
     cr_assert(fabs(dA) < 0.02, "W = %g: gallop A = %g m, reference %g m (%+.2f %%)", W, om.amplitude_quarter, Aref,
               100 * dA);
     cr_assert(fabs(dT) < 0.005, "W = %g: gallop T = %g s, reference %g s (%+.3f %%)", W, sol.T, Tref, 100 * dT);
