@@ -96,3 +96,16 @@ void orbit_test_settled(orbit_ctx *c, double W, orbit_solution *sol, orbit_measu
   cr_assert_eq(orbit_measure(c, sol->x, sol->T, W, om, NULL, NULL, err, sizeof err), 0, "W = %g: %s", W, err);
   free(x);
 }
+
+double orbit_test_summary(const char *path, const char *key)
+{
+  FILE *f = fopen(path, "r");
+  cr_assert_not_null(f, "no summary %s", path);
+  char line[512], k[128];
+  double v = NAN, t;
+  while (fgets(line, sizeof line, f))
+    if (sscanf(line, "%127s = %lf", k, &t) == 2 && !strcmp(k, key)) v = t;
+  fclose(f);
+  cr_assert(!isnan(v), "no '%s' in %s", key, path);
+  return v;
+}

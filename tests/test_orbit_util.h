@@ -28,4 +28,8 @@ orbit_ctx *orbit_test_ctx(gallop_model *m, const orbit_options *o);
  * detector calls it periodic), Newton, and its measures; asserted. */
 void orbit_test_settled(orbit_ctx *c, double W, orbit_solution *sol, orbit_measures *om);
 
+/* The value of `key = value ...` in a command's summary (the last such
+ * line; fails the test without one). */
+double orbit_test_summary(const char *path, const char *key);
+
 #endif
