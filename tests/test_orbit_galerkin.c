@@ -36,10 +36,10 @@
  * frequency w_z.  The numbers of the model file (L, H, EA, rho, D, m, the
  * table) are read from the model.
  *
- * The along-wind companion b is needed: the drag's second harmonic drives
- * it at 2 omega and its velocity enters f_z (for this table d f_z / d v_y = -q v_z / 2 at small
- * angles), a cubic-order term of the energy balance like the lift curve's own
- * saturation.  Without it the reference is 1.9-5.5 % above gallop (logged);
+ * The along-wind companion b is needed: the second harmonic of f_y (for
+ * this table q (n W + 1.5 v_z^2)) drives it at 2 omega and its velocity
+ * enters f_z (d f_z / d v_y = -q v_z / 2 at small angles), a cubic-order
+ * term of the energy balance like the lift curve's own saturation.  Without it the reference is 1.9-5.5 % above gallop (logged);
  * with it, 0.35-0.74 % above.  The test also bounds the period (0.5 %;
  * measured 0.05-0.07 %), which checks the stretching term.
  */
