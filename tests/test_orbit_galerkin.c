@@ -63,6 +63,8 @@
 
 typedef struct {
   double W, q, H, E2;      /* m/s, kg/m^2, N, N/m^2                          */
+  double Dax;              /* b EA int (phi'^2 - mean)^2 dx: Rayleigh's b K0 on
+                              the axial stretching, N s/m^3 (see gref_residual) */
   double w0, c, M;         /* rad/s, 1/s, kg                                 */
   int ngp;                 /* quadrature points along the span               */
   double gw[GR_MAXPTS], gphi[GR_MAXPTS];  /* weight (m) and phi at each     */
@@ -108,7 +110,16 @@ static void gref_force(const gref *g, double vy, double vz, double *fy, double *
 }
 
 /* u = (A, omega, B0, Bc, Bs); the residuals' Fourier projections (the a
- * equation divided by A, so that the equilibrium A = 0 is not a root). */
+ * equation divided by A, so that the equilibrium A = 0 is not a root).
+ * Besides c (the Rayleigh damping of the transverse mode) the model's
+ * C = a M + b K0 damps the axial stretching that the transverse motion
+ * drives: with the axial displacement quasi-static and the ends fixed,
+ * u' = e(t) - w'^2/2 with e the span mean, so u_t' = -(a a_t + b b_t)
+ * (phi'^2 - mean), and b EA int u_t'^2 / 2 is a dissipation function whose
+ * forces are -Dax (a a_t + b b_t) (a, b), Dax = b EA int (phi'^2 - mean)^2
+ * = b EA pi^4 / (8 L^3) for a sine.  It is of the same (cubic) order as the
+ * lift curve's saturation: without it the reference is 0.35-0.74 % above
+ * gallop, with it 0.01-0.19 %. */
 static int gref_residual(const gsl_vector *u, void *p, gsl_vector *r)
 {
   const gref *g = p;
@@ -128,8 +139,9 @@ static int gref_residual(const gsl_vector *u, void *p, gsl_vector *r)
       Qz += g->gw[j] * fz * g->gphi[j];
     }
     const double k2 = g->M * g->w0 * g->w0 * T / g->H;
-    const double rz = g->M * add + g->c * g->M * ad + k2 * a - Qz;
-    const double ry = g->M * bdd + g->c * g->M * bd + k2 * b - Qy;
+    const double ax = g->Dax * (a * ad + b * bd);
+    const double rz = g->M * add + g->c * g->M * ad + k2 * a + ax * a - Qz;
+    const double ry = g->M * bdd + g->c * g->M * bd + k2 * b + ax * b - Qy;
     R[0] += rz * cs / A;
     R[1] += rz * sn / A;
     R[2] += ry;
@@ -206,6 +218,7 @@ static void gref_setup(gref *g, gallop_model *m, double *phi_q)
   const double wz = 2.0 * M_PI * mi->freq_hz;
   const double ra = sc->fit.a, rb = sc->fit.b;
   g->c = ra + rb * wz * wz;
+  g->Dax = rb * m->EA * pow(M_PI, 4) / (8.0 * pow(m->span, 3));
   const gallop_system *s = sc->s;
   const double *shape = mr.shape_re + (size_t)(mo - mr.modes) * mr.nq;
   const int nn = m->nnodes;
@@ -317,7 +330,7 @@ Test(orbit_galerkin, den_hartog_amplitudes_against_harmonic_balance, .timeout = 
                 "A = %.6f m (%+.2f %%)",
                 W, factor[k], om.amplitude_quarter, sol.T, Aref, 100 * dA, Tref, 100 * dT, om.amplitude_quarter_y,
                 phi_q * hypot(u[3], u[4]), phi_q * u[2], A1, 100 * (om.amplitude_quarter / A1 - 1.0));
-    cr_assert(fabs(dA) < 0.02, "W = %g: gallop A = %g m, reference %g m (%+.2f %%)", W, om.amplitude_quarter, Aref,
+    cr_assert(fabs(dA) < 0.005, "W = %g: gallop A = %g m, reference %g m (%+.2f %%)", W, om.amplitude_quarter, Aref,
               100 * dA);
     cr_assert(fabs(dT) < 0.005, "W = %g: gallop T = %g s, reference %g s (%+.3f %%)", W, sol.T, Tref, 100 * dT);
     orbit_solution_free(&sol);
