@@ -43,7 +43,7 @@ static double *some_state(const gallop_system *s, unsigned long seed)
  * gives): every node's rotation matrix R = exp(theta) Rb is the same. */
 Test(state_file, round_trip_and_other_base_rotations, .timeout = 60)
 {
-  gallop_model *m = orbit_test_model(8, 0.05, 0.3, "den_hartog.csv");
+  gallop_model *m = orbit_test_den_hartog("den_hartog.csv");
   char err[1024], path[256];
   stability_ctx *a = stability_create(m, err, sizeof err), *b = stability_create(m, err, sizeof err);
   cr_assert(a && b, "%s", err);
@@ -114,7 +114,7 @@ static void expect_refused(const char *path, const gallop_system *s, const char 
  * (a row's kind). */
 Test(state_file, another_mesh_refused, .timeout = 60)
 {
-  gallop_model *m8 = orbit_test_model(8, 0.05, 0.3, "den_hartog.csv");
+  gallop_model *m8 = orbit_test_den_hartog("den_hartog.csv");
   gallop_model *m16 = orbit_test_model(16, 0.05, 0.3, "den_hartog.csv");
   char err[1024], path[256], cfg[256];
   tmp_path(cfg, sizeof cfg, "span.cfg");
@@ -180,7 +180,7 @@ static int line_of(const char *path, const char *prefix)
 /* Malformed files are refused with the file, the line and what is wrong. */
 Test(state_file, malformed_refused_naming_the_line, .timeout = 60)
 {
-  gallop_model *m = orbit_test_model(8, 0.05, 0.3, "den_hartog.csv");
+  gallop_model *m = orbit_test_den_hartog("den_hartog.csv");
   char err[1024], path[256], bad[256], want[300];
   stability_ctx *a = stability_create(m, err, sizeof err);
   cr_assert_not_null(a, "%s", err);
