@@ -55,7 +55,8 @@ timed() {  # part command...: run niced, record CPU and wall seconds
   local rc=0
   /usr/bin/time -f '%U %S' -o "$tmp/time_$part" nice -n 10 "$@" || rc=$?
   local wall; wall=$(echo "$(date +%s.%N) - $t0" | bc -l)
-  awk -v p="$part" -v w="$wall" '{ printf "%s,%.1f,%.1f\n", p, $1 + $2, w }' "$tmp/time_$part" \
+  # the last line: a killed run has "Command terminated by signal" first
+  awk -v p="$part" -v w="$wall" 'END { printf "%s,%.1f,%.1f\n", p, $1 + $2, w }' "$tmp/time_$part" \
     >> "$out/fig4_branches_time.csv"
   return $rc
 }
