@@ -27,7 +27,7 @@ LDFLAGS  += -L$(dir $(SUNDIALS_LIBDIR)) -Wl,-rpath,$(dir $(SUNDIALS_LIBDIR))
 endif
 CFLAGS   += $(SANITIZE)
 LDLIBS   := -lsundials_idas -lsundials_cvode -lsundials_arkode -lsundials_kinsol \
-            -lsundials_sunlinsolklu -lsundials_sunlinsoldense -lsundials_sunmatrixsparse \
+            -lsundials_sunlinsolklu -lsundials_sunlinsoldense -lsundials_sunlinsolspgmr -lsundials_sunmatrixsparse \
             -lsundials_sunmatrixdense -lsundials_nvecserial -lsundials_generic \
             -lklu -lsuitesparseconfig -larpack -lnlopt -llapack -lblas -lconfig -lgsl -lgslcblas -lm
 

@@ -31,15 +31,10 @@ void floquet_free(floquet_result *r)
 int floquet_compute(int n, const double *M, floquet_result *r, char *err, size_t errlen)
 {
   memset(r, 0, sizeof *r);
-  r->n = n;
-  r->trivial = -1;
   double *A = malloc((size_t)n * n * sizeof *A), *wr = malloc((size_t)n * sizeof *wr);
   double *wi = malloc((size_t)n * sizeof *wi), wq = 0.0, *work = NULL, dummy = 0.0;
-  cplx *mu = malloc((size_t)n * sizeof *mu);
-  r->re = malloc((size_t)2 * n * sizeof *r->re);
   int info = 0, lwork = -1, one = 1, status = 1;
-  if (!A || !wr || !wi || !mu || !r->re) { snprintf(err, errlen, "floquet: out of memory"); goto done; }
-  r->im = r->re + n;
+  if (!A || !wr || !wi) { snprintf(err, errlen, "floquet: out of memory"); goto done; }
   memcpy(A, M, (size_t)n * n * sizeof *A);
   dgeev_("N", "N", &n, A, &n, wr, wi, &dummy, &one, &dummy, &one, &wq, &lwork, &info);
   lwork = (int)wq;
@@ -48,6 +43,24 @@ int floquet_compute(int n, const double *M, floquet_result *r, char *err, size_t
   if (!work) { snprintf(err, errlen, "floquet: out of memory"); goto done; }
   dgeev_("N", "N", &n, A, &n, wr, wi, &dummy, &one, &dummy, &one, work, &lwork, &info);
   if (info) { snprintf(err, errlen, "floquet: LAPACK dgeev returned INFO = %d", info); goto done; }
+  if (floquet_from_eigenvalues(n, wr, wi, r, err, errlen)) goto done;
+  status = 0;
+done:
+  free(A); free(wr); free(wi); free(work);
+  if (status) floquet_free(r);
+  return status;
+}
+
+int floquet_from_eigenvalues(int n, const double *wr, const double *wi, floquet_result *r, char *err,
+                             size_t errlen)
+{
+  memset(r, 0, sizeof *r);
+  r->n = n;
+  r->trivial = -1;
+  cplx *mu = malloc((size_t)(n > 0 ? n : 1) * sizeof *mu);
+  r->re = malloc((size_t)2 * (n > 0 ? n : 1) * sizeof *r->re);
+  if (!mu || !r->re) { free(mu); floquet_free(r); snprintf(err, errlen, "floquet: out of memory"); return 1; }
+  r->im = r->re + n;
   for (int i = 0; i < n; i++) { mu[i].re = wr[i]; mu[i].im = wi[i]; }
   qsort(mu, (size_t)n, sizeof *mu, by_modulus);
   double best = INFINITY;
@@ -68,9 +81,6 @@ int floquet_compute(int n, const double *M, floquet_result *r, char *err, size_t
     else r->n_neg++;
   }
   r->stable = r->max_modulus < 1.0;
-  status = 0;
-done:
-  free(A); free(wr); free(wi); free(work); free(mu);
-  if (status) floquet_free(r);
-  return status;
+  free(mu);
+  return 0;
 }

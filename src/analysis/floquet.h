@@ -30,4 +30,10 @@ typedef struct {
 int floquet_compute(int n, const double *M, floquet_result *r, char *err, size_t errlen);
 void floquet_free(floquet_result *r);
 
+/* The same result from n given multipliers wr + i wi (ARPACK's few largest,
+ * floquet_arpack.h): sorted, the trivial one found, classified.  0, or 1 out
+ * of memory. */
+int floquet_from_eigenvalues(int n, const double *wr, const double *wi, floquet_result *r, char *err,
+                             size_t errlen);
+
 #endif

@@ -23,6 +23,7 @@
 #include "../core/nvector_fast.h"
 #include "cable_measures.h"
 #include "newton_kinsol.h"
+#include "orbit_krylov.h"
 
 void orbit_options_default(orbit_options *o)
 {
@@ -33,6 +34,7 @@ void orbit_options_default(orbit_options *o)
   o->samples = 512;
   o->t_max = 3000.0;
   o->sens_errcon = 0;
+  o->newton = ORBIT_NEWTON_AUTO;
 }
 
 orbit_ctx *orbit_create(gallop_model *m, const orbit_options *o, char *err, size_t errlen)
@@ -128,6 +130,8 @@ typedef struct {
   int nsx;                  /* sensitivities with respect to x0 (the rest: W) */
   int rc;                   /* last assembly code                               */
   char msg[256];            /* IDAS's last error message                        */
+  int cached;               /* c->A, B (, FW) hold the Jacobians at (yc, ypc)    */
+  double *yc, *ypc;         /* n each                                           */
 } flow_data;
 
 static int flow_res(realtype t, N_Vector yy, N_Vector yp, N_Vector rr, void *ud)
@@ -163,9 +167,21 @@ static int flow_res_sens(int Ns, realtype t, N_Vector yy, N_Vector yp, N_Vector 
   orbit_ctx *c = f->c;
   gallop_dae *d = c->d;
   const double *y = N_VGetArrayPointer(yy), *ypd = N_VGetArrayPointer(yp);
-  int rc = dae_jacobians(d, y, ypd, f->W, NULL, c->A, c->B);
-  if (!rc && Ns > f->nsx) rc = dae_dW(d, y, ypd, f->W, c->FW);
-  if (rc) { f->rc = rc; return 1; }
+  /* the staggered corrector calls this several times per step at the same
+   * state: the assembly, not the sparse products, is the cost of a few
+   * sensitivities (the Krylov products), so it is done once per state */
+  const size_t bytes = (size_t)d->n * sizeof *y;
+  if (!(f->cached && !memcmp(y, f->yc, bytes) && !memcmp(ypd, f->ypc, bytes))) {
+    f->cached = 0;
+    int rc = dae_jacobians(d, y, ypd, f->W, NULL, c->A, c->B);
+    if (!rc && Ns > f->nsx) rc = dae_dW(d, y, ypd, f->W, c->FW);
+    if (rc) { f->rc = rc; return 1; }
+    if (f->yc) {
+      memcpy(f->yc, y, bytes);
+      memcpy(f->ypc, ypd, bytes);
+      f->cached = 1;
+    }
+  }
   for (int j = 0; j < Ns; j++) {
     const double *s = N_VGetArrayPointer(yS[j]), *sp = N_VGetArrayPointer(ypS[j]);
     double *r = N_VGetArrayPointer(rS[j]);
@@ -198,8 +214,8 @@ extern void dgesv_(const int *n, const int *nrhs, double *a, const int *lda, int
  * columns are A's for the algebraic variables and B's for the differential
  * ones (index 1: nonsingular), all right-hand sides at once (LAPACK dgesv).
  * IDACalcIC's own sensitivity correction fails on S1 (line search). */
-static int sens_start(orbit_ctx *c, flow_data *fd, const double *y, const double *yp, int Ns, N_Vector *yS,
-                      N_Vector *ypS)
+static int sens_start(orbit_ctx *c, flow_data *fd, const double *y, const double *yp, int Ns, const double *V,
+                      N_Vector *yS, N_Vector *ypS)
 {
   gallop_dae *d = c->d;
   const int n = c->n;
@@ -215,10 +231,17 @@ static int sens_start(orbit_ctx *c, flow_data *fd, const double *y, const double
   }
   for (int j = 0; j < Ns; j++) {
     double *r = R + (size_t)j * n;
-    if (j < fd->nsx) {
+    if (j < fd->nsx && !V) {
       const int col = c->didx[j];
       for (sunindextype p = d->colptr[col]; p < d->colptr[col + 1]; p++) r[d->rowind[p]] = -c->A[p];
-    } else
+    } else if (j < fd->nsx)   /* s(0) = V e_j on the differential unknowns */
+      for (int k = 0; k < c->nd; k++) {
+        const int col = c->didx[k];
+        const double v = V[(size_t)j * c->nd + k];
+        if (v != 0.0)
+          for (sunindextype p = d->colptr[col]; p < d->colptr[col + 1]; p++) r[d->rowind[p]] -= c->A[p] * v;
+      }
+    else
       for (int i = 0; i < n; i++) r[i] = -c->FW[i];
   }
   dgesv_(&n, &Ns, G, &n, ipiv, R, &n, &info);
@@ -227,9 +250,11 @@ static int sens_start(orbit_ctx *c, flow_data *fd, const double *y, const double
     double *sy = N_VGetArrayPointer(yS[j]), *sp = N_VGetArrayPointer(ypS[j]);
     const double *z = R + (size_t)j * n;
     for (int i = 0; i < n; i++) {
-      if (c->id[i] == 1.0) { sp[i] = z[i]; sy[i] = (j < fd->nsx && i == c->didx[j]) ? 1.0 : 0.0; }
+      if (c->id[i] == 1.0) { sp[i] = z[i]; sy[i] = (j < fd->nsx && !V && i == c->didx[j]) ? 1.0 : 0.0; }
       else { sy[i] = z[i]; sp[i] = 0.0; }
     }
+    if (j < fd->nsx && V)
+      for (int k = 0; k < c->nd; k++) sy[c->didx[k]] = V[(size_t)j * c->nd + k];
   }
   status = 0;
 done:
@@ -244,13 +269,15 @@ static void flag_text(int rc, char *buf, size_t len)
   free(name);
 }
 
-int orbit_flow(orbit_ctx *c, const double *x0, double T, double W, double *xT, double *fT,
-               double *f0, double *M, double *xW, char *err, size_t errlen)
+/* The flow with nv sensitivities s_j(0) = V e_j (V NULL: the unit vectors,
+ * nv = nd), their ends into MV (nd x nv), plus d phi / d W into xW. */
+static int flow_sens(orbit_ctx *c, const double *x0, double T, double W, double *xT, double *fT, double *f0,
+                     int nv, const double *V, double *MV, double *xW, char *err, size_t errlen)
 {
   const double w0 = dyn_clock();
   const int n = c->n, nd = c->nd;
-  const int Ns = M ? nd + (xW ? 1 : 0) : 0;
-  flow_data fd = { c, W, nd, 0, "" };
+  const int Ns = MV ? nv + (xW ? 1 : 0) : 0;
+  flow_data fd = { c, W, nv, 0, "", 0, NULL, NULL };
   SUNContext ctx = NULL;
   void *mem = NULL;
   N_Vector y = NULL, yp = NULL, id = NULL, *yS = NULL, *ypS = NULL;
@@ -294,17 +321,27 @@ int orbit_flow(orbit_ctx *c, const double *x0, double T, double W, double *xT, d
     for (int j = 0; j < Ns; j++) {
       N_VConst(0.0, yS[j]);
       N_VConst(0.0, ypS[j]);
-      if (j < nd) N_VGetArrayPointer(yS[j])[c->didx[j]] = 1.0;
       /* s_j is y's change per unit of x_j: its absolute tolerance is the
-       * state's over the size of x_j's kind */
-      atolS[j] = j < nd ? c->o.atol / c->scale[j] : c->o.atol;
+       * state's over the size of x_j's kind; a direction v's, the state's
+       * times its largest scaled entry max_k |v_k| / scale_k */
+      atolS[j] = c->o.atol;
+      if (j < nv && !V) {
+        N_VGetArrayPointer(yS[j])[c->didx[j]] = 1.0;
+        atolS[j] = c->o.atol / c->scale[j];
+      } else if (j < nv) {
+        double big = 0.0;
+        for (int k = 0; k < nd; k++) big = fmax(big, fabs(V[(size_t)j * nd + k]) / c->scale[k]);
+        if (big > 0.0) atolS[j] = c->o.atol * big;
+      }
     }
     STEP(IDASensInit(mem, Ns, IDA_STAGGERED, flow_res_sens, yS, ypS), "IDASensInit");
     STEP(IDASensSStolerances(mem, c->o.rtol, atolS), "IDASensSStolerances");
     STEP(IDASetSensErrCon(mem, c->o.sens_errcon ? SUNTRUE : SUNFALSE), "IDASetSensErrCon");
     what = "consistent sensitivity start";
     rc = 0;
-    if (sens_start(c, &fd, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), Ns, yS, ypS)) goto fail;
+    if (sens_start(c, &fd, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), Ns, V, yS, ypS)) goto fail;
+    fd.yc = malloc(2 * (size_t)n * sizeof *fd.yc);   /* no cache without memory: assemble every call */
+    fd.ypc = fd.yc ? fd.yc + n : NULL;
     STEP(IDAReInit(mem, 0.0, y, yp), "IDAReInit");
     STEP(IDASensReInit(mem, IDA_STAGGERED, yS, ypS), "IDASensReInit");
   }
@@ -322,12 +359,12 @@ int orbit_flow(orbit_ctx *c, const double *x0, double T, double W, double *xT, d
   if (Ns > 0) {
     what = "IDAGetSens";
     if ((rc = IDAGetSens(mem, &tret, yS)) < 0) goto fail;
-    for (int j = 0; j < nd; j++) {
+    for (int j = 0; j < nv; j++) {
       const double *s = N_VGetArrayPointer(yS[j]);
-      for (int k = 0; k < nd; k++) M[(size_t)j * nd + k] = s[c->didx[k]];
+      for (int k = 0; k < nd; k++) MV[(size_t)j * nd + k] = s[c->didx[k]];
     }
     if (xW) {
-      const double *s = N_VGetArrayPointer(yS[nd]);
+      const double *s = N_VGetArrayPointer(yS[nv]);
       for (int k = 0; k < nd; k++) xW[k] = s[c->didx[k]];
     }
   }
@@ -354,10 +391,24 @@ fail:
   if (id) N_VDestroy(id);
   if (ctx) SUNContext_Free(&ctx);
   free(atolS);
+  free(fd.yc);
   const double dt = dyn_clock() - w0;
-  if (Ns) { c->tm.sensitivities += dt; c->tm.sens_flows++; }
+  if (Ns && V) { c->tm.directional += dt; c->tm.dir_flows++; }
+  else if (Ns) { c->tm.sensitivities += dt; c->tm.sens_flows++; }
   else { c->tm.integrate += dt; c->tm.flows++; }
   return status;
+}
+
+int orbit_flow(orbit_ctx *c, const double *x0, double T, double W, double *xT, double *fT,
+               double *f0, double *M, double *xW, char *err, size_t errlen)
+{
+  return flow_sens(c, x0, T, W, xT, fT, f0, c->nd, NULL, M, xW, err, errlen);
+}
+
+int orbit_flow_dirs(orbit_ctx *c, const double *x0, double T, double W, double *xT, double *fT, int nv,
+                    const double *V, double *MV, char *err, size_t errlen)
+{
+  return flow_sens(c, x0, T, W, xT, fT, NULL, nv, V, MV, NULL, err, errlen);
 }
 
 /* ---- Newton on (x0, T) or (x0, T, W) --------------------------------------- */
@@ -442,10 +493,12 @@ int orbit_solve_arc(orbit_ctx *c, double W, const double *x, double T, const orb
                     orbit_solution *sol)
 {
   const int nd = c->nd, N = nd + (arc ? 2 : 1);
+  const int krylov = !arc && orbit_newton_is_krylov(c);
   memset(sol, 0, sizeof *sol);
   sol->W = W;
+  sol->krylov = krylov;
   sol->x = malloc((size_t)nd * sizeof *sol->x);
-  sol->M = malloc((size_t)nd * nd * sizeof *sol->M);
+  sol->M = krylov ? NULL : malloc((size_t)nd * nd * sizeof *sol->M);
   shoot_data sd = { c, W, arc, NULL, NULL, NULL, NULL, NULL, NULL, "" };
   double *u = malloc((size_t)N * sizeof *u), *us = malloc((size_t)N * sizeof *us);
   double *fs = malloc((size_t)N * sizeof *fs), *xref = malloc((size_t)nd * sizeof *xref);
@@ -457,8 +510,8 @@ int orbit_solve_arc(orbit_ctx *c, double W, const double *x, double T, const orb
   sunindextype *colptr = NULL, *rowind = NULL;
   newton_kinsol *nk = NULL;
   int status = 1;
-  if (!sol->x || !sol->M || !u || !us || !fs || !xref || !sd.w || !sd.xT || !sd.fT || !sd.xW ||
-      orbit_dense_pattern(N, &colptr, &rowind)) {
+  if (!sol->x || (!krylov && !sol->M) || !u || !us || !fs || !xref || !sd.w || !sd.xT || !sd.fT || !sd.xW ||
+      (!krylov && orbit_dense_pattern(N, &colptr, &rowind))) {
     snprintf(sol->why, sizeof sol->why, "orbit: out of memory");
     goto done;
   }
@@ -489,15 +542,21 @@ int orbit_solve_arc(orbit_ctx *c, double W, const double *x, double T, const orb
     fs[nd + 1] = 1.0;
   }
   char err[256];
-  nk = nk_create(N, (sunindextype)N * N, colptr, rowind, shoot_G, shoot_J, &sd, c->o.max_iters, c->o.ftol,
-                 err, sizeof err);
-  if (!nk) { snprintf(sol->why, sizeof sol->why, "%s", err); goto done; }
-  /* a Jacobian costs nd sensitivities: reuse it over a few iterations */
-  nk_set_max_setup_calls(nk, 4);
   nk_report rep;
-  const double t0 = dyn_clock(), f0 = c->tm.integrate + c->tm.sensitivities;
-  const int rc = nk_solve(nk, u, us, fs, &rep);
-  c->tm.linalg += dyn_clock() - t0 - (c->tm.integrate + c->tm.sensitivities - f0);
+  const double t0 = dyn_clock(), f0 = c->tm.integrate + c->tm.sensitivities + c->tm.directional;
+  int rc;
+  if (krylov)   /* matrix-free: J v from one directional sensitivity (orbit_krylov.c) */
+    rc = orbit_krylov_newton(c, W, sd.w, shoot_G, &sd, u, us, fs, &rep, &sol->krylov_iters,
+                             &sol->krylov_products);
+  else {
+    nk = nk_create(N, (sunindextype)N * N, colptr, rowind, shoot_G, shoot_J, &sd, c->o.max_iters, c->o.ftol,
+                   err, sizeof err);
+    if (!nk) { snprintf(sol->why, sizeof sol->why, "%s", err); goto done; }
+    /* a Jacobian costs nd sensitivities: reuse it over a few iterations */
+    nk_set_max_setup_calls(nk, 4);
+    rc = nk_solve(nk, u, us, fs, &rep);
+  }
+  c->tm.linalg += dyn_clock() - t0 - (c->tm.integrate + c->tm.sensitivities + c->tm.directional - f0);
   memcpy(sol->x, u, (size_t)nd * sizeof *u);
   sol->T = u[nd];
   if (arc) sol->W = u[nd + 1];
@@ -523,8 +582,8 @@ int orbit_solve_arc(orbit_ctx *c, double W, const double *x, double T, const orb
       goto done;
     }
   }
-  /* the monodromy at the solution */
-  if (orbit_flow(c, sol->x, sol->T, sol->W, sd.xT, NULL, NULL, sol->M, NULL, sol->why, sizeof sol->why)) goto done;
+  /* the monodromy at the solution (the Krylov path keeps none: ARPACK) */
+  if (!krylov && orbit_flow(c, sol->x, sol->T, sol->W, sd.xT, NULL, NULL, sol->M, NULL, sol->why, sizeof sol->why)) goto done;
   status = 0;
 done:
   nk_free(nk);

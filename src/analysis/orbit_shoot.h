@@ -52,14 +52,26 @@ typedef struct {
   double t_max;             /* settling start: time limit, s (3000, as sweep)    */
   int sens_errcon;          /* 1: the sensitivities in IDAS's error test (0: the
                                steps are the state's; see docs/orbits.md)       */
+  int newton;               /* ORBIT_NEWTON_*: the shooting Jacobian (auto)      */
 } orbit_options;
+
+/* The Newton linear solver of orbit_solve (orbit_krylov.h; docs/orbits.md):
+ * dense: M from nd sensitivities per Jacobian, KLU on the bordered matrix;
+ * krylov: GMRES (SUNLinSol_SPGMR) on J v, one directional sensitivity per
+ *   product, no M (the multipliers then come from ARPACK, floquet_arpack.h);
+ * auto: krylov when nd > ORBIT_KRYLOV_ABOVE.  The arclength corrector
+ * (orbit_solve_arc, the branch) is always dense. */
+enum { ORBIT_NEWTON_DENSE, ORBIT_NEWTON_KRYLOV, ORBIT_NEWTON_AUTO };
+#define ORBIT_KRYLOV_ABOVE 400
 
 void orbit_options_default(orbit_options *o);
 
 typedef struct {
   double integrate, sensitivities, linalg;   /* s: plain flows, sensitivity flows,
                                                  dense linear algebra (Newton, dgeev) */
-  long flows, sens_flows;
+  double directional;       /* s: flows with a few directional sensitivities
+                               (Krylov products, ARPACK)                         */
+  long flows, sens_flows, dir_flows;
 } orbit_timing;
 
 typedef struct {
@@ -103,6 +115,13 @@ void orbit_section(const orbit_ctx *c, const double *y, double *x);
 int orbit_flow(orbit_ctx *c, const double *x0, double T, double W, double *xT, double *fT,
                double *f0, double *M, double *xW, char *err, size_t errlen);
 
+/* The same flow with nv directional sensitivities s_j(0) = V e_j (V: nd x nv
+ * column-major, on the differential unknowns; the algebraic parts
+ * consistent): MV (nd x nv) = M V, the products of the monodromy without
+ * forming it.  xT, fT as orbit_flow's (fT may be NULL). */
+int orbit_flow_dirs(orbit_ctx *c, const double *x0, double T, double W, double *xT, double *fT, int nv,
+                    const double *V, double *MV, char *err, size_t errlen);
+
 /* The kinds' sizes of the unknowns (scale) from a sampled stretch of motion
  * around the equilibrium: the largest deviation of each kind over y
  * (nsamp states of n entries), floored at 1e-9 of the largest. */
@@ -115,8 +134,12 @@ int orbit_dense_pattern(int N, sunindextype **colptr, sunindextype **rowind);
 typedef struct {
   double W, T;
   double *x;                /* nd, malloc'd                                     */
-  double *M;                /* nd x nd: the monodromy at the solution            */
+  double *M;                /* nd x nd: the monodromy at the solution (NULL after
+                               a Krylov solve: no dense M)                      */
   int newton_iters;
+  int krylov;               /* 1: solved matrix-free (ORBIT_NEWTON_KRYLOV)       */
+  long krylov_iters;        /* GMRES iterations over the solve (krylov)          */
+  long krylov_products;     /* J v products = directional sensitivity flows      */
   double residual;          /* max scaled |phi - x0|, phase                     */
   char why[512];            /* on failure                                       */
 } orbit_solution;

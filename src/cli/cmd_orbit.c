@@ -26,15 +26,16 @@
 #include <string.h>
 
 #include "analysis/floquet.h"
+#include "analysis/floquet_arpack.h"
 #include "analysis/onset.h"
 #include "analysis/orbit_shoot.h"
 #include "cli.h"
 #include "out_run.h"
 
 typedef struct {
-  const char *out, *mult, *perturb, *envelope, *vtk;
+  const char *out, *mult, *perturb, *envelope, *vtk, *newton;
   double W, period_guess;
-  int sens_errcon;
+  int sens_errcon, mult_count;
   orbit_options o;
 } orbit_args;
 
@@ -60,6 +61,11 @@ static const cli_option orbit_opts[] = {
   { "--t-max", "T", CLI_DOUBLE, offsetof(orbit_args, o.t_max), CLI_POSITIVE, "time limit of the settling run, s" },
   { "--sens-errcon", NULL, CLI_FLAG, offsetof(orbit_args, sens_errcon), 0,
     "include the sensitivities in IDAS' error test (docs/orbits.md)" },
+  { "--newton", "dense|krylov|auto", CLI_STRING, offsetof(orbit_args, newton), 0,
+    "shooting Jacobian: dense M from nd sensitivities, or matrix-free GMRES with\n"
+    "one sensitivity per product (auto: krylov above 400 unknowns; docs/orbits.md)" },
+  { "--multipliers-count", "K", CLI_INT, offsetof(orbit_args, mult_count), 0,
+    "after a krylov solve: the K largest multipliers by ARPACK (default 6)" },
   CLI_END
 };
 
@@ -72,6 +78,21 @@ static int orbit_parse(int argc, char **argv, orbit_args *a, const char **model)
   const int rc = cli_parse(&cli_cmd_orbit, argc, argv, a, model);
   if (rc) return rc;
   if (a->sens_errcon) a->o.sens_errcon = 1;
+  if (a->newton) {
+    static const char *const names[] = { "dense", "krylov", "auto" };
+    int k = 0;
+    while (k < 3 && strcmp(a->newton, names[k])) k++;
+    if (k == 3) {
+      fprintf(stderr, "gallop orbit: --newton must be dense, krylov or auto (got '%s')\n", a->newton);
+      return 2;
+    }
+    a->o.newton = k;   /* ORBIT_NEWTON_DENSE, _KRYLOV, _AUTO */
+  }
+  if (!a->mult_count) a->mult_count = FLOQUET_ARPACK_NEV;
+  if (a->mult_count < 1) {
+    fprintf(stderr, "gallop orbit: --multipliers-count must be >= 1\n");
+    return 2;
+  }
   if (cli_require(&cli_cmd_orbit, "--wind", isnan(a->W) ? NULL : &a->W)) return 2;
   if (a->o.max_iters < 1 || a->o.samples < 8) {
     fprintf(stderr, "gallop orbit: --max-iters must be >= 1 and --samples >= 8\n");
@@ -155,12 +176,15 @@ static int cmd_orbit(int argc, char **argv)
     printf("residual = %.3e\n", sol.residual);
     goto done;
   }
-  const double tl = dyn_clock();
-  if (floquet_compute(c->nd, sol.M, &fl, err, sizeof err)) {
+  const double tl = dyn_clock(), t_dir = c->tm.directional;
+  long arpack_products = 0;
+  if (sol.krylov ? floquet_arpack(c, sol.x, sol.T, a.W, a.mult_count < c->nd - 2 ? a.mult_count : c->nd - 2, &fl,
+                                  &arpack_products, err, sizeof err)
+                 : floquet_compute(c->nd, sol.M, &fl, err, sizeof err)) {
     fprintf(stderr, "gallop orbit: %s\n", err);
     goto done;
   }
-  c->tm.linalg += dyn_clock() - tl;
+  c->tm.linalg += dyn_clock() - tl - (sol.krylov ? c->tm.directional - t_dir : 0.0);
   /* The time shift along the orbit is a multiplier at exactly 1: far from
    * it, Newton stopped on something else (a state near the equilibrium,
    * where any T nearly solves the equations), not on a cycle. */
@@ -212,10 +236,18 @@ static int cmd_orbit(int argc, char **argv)
   printf("unstable_multipliers = %d real > 1, %d real < -1, %d complex\n", fl.n_pos, fl.n_neg, fl.n_cpx);
   printf("newton_iterations = %d\n", sol.newton_iters);
   printf("residual = %.3e\n", sol.residual);
+  printf("newton = %s\n", sol.krylov ? "krylov" : "dense");
+  if (sol.krylov) {
+    printf("krylov_iterations = %ld (GMRES, %ld products)\n", sol.krylov_iters, sol.krylov_products);
+    printf("multipliers = %d largest by ARPACK (%ld products)\n", fl.n, arpack_products);
+  }
   printf("time_start = %.3f s\n", t_start);
   printf("time_integration = %.3f s (%ld flows)\n", c->tm.integrate, c->tm.flows);
   printf("time_sensitivities = %.3f s (%ld flows with %d sensitivities)\n", c->tm.sensitivities, c->tm.sens_flows,
          c->nd);
+  if (c->tm.dir_flows)
+    printf("time_directional = %.3f s (%ld flows with one directional sensitivity)\n", c->tm.directional,
+           c->tm.dir_flows);
   printf("time_linear_algebra = %.3f s\n", c->tm.linalg);
   printf("wall_time = %.3f s\n", dyn_clock() - t0);
   status = 0;
