@@ -63,6 +63,7 @@
 #include "analysis/dynamics.h"
 #include "analysis/floquet.h"
 #include "analysis/modes_arpack.h"
+#include "analysis/floquet_arpack.h"
 #include "analysis/orbit_shoot.h"
 #include "analysis/stability.h"
 #include "analysis/static_solve.h"
@@ -509,22 +510,49 @@ static void bench_eigen(const char *root, eig_row rows[4])
 
 /* ---- one periodic orbit against a settling run ----------------------------- */
 
+/* The variants, all from the settled start of `gallop orbit` (the first is
+ * the defaults, whose CSV names are the earlier ones): the Newton linear
+ * solver, the settling tolerance and the IDAS tolerances. */
 typedef struct {
-  double t_settle, t_integrate, t_sens, t_linalg, t_total, t_run600;
+  const char *label, *bench, *model;
+  int n_el, newton;
+  double settle_tol, rtol, atol, ftol;   /* 0: the defaults */
+} orbit_case;
+
+#define ORBIT_CASES 5
+static const orbit_case orbit_cases[ORBIT_CASES] = {
+  { "S1, `gallop orbit` defaults (dense)", "orbit_S1_10ms", "S1.cfg", 16, ORBIT_NEWTON_DENSE, 0, 0, 0, 0 },
+  { "S1, --newton krylov (ARPACK multipliers)", "orbit_S1_10ms_krylov", "S1.cfg", 16, ORBIT_NEWTON_KRYLOV, 0, 0, 0, 0 },
+  { "S1, dense, --settle-tol 2e-2", "orbit_S1_10ms_settle", "S1.cfg", 16, ORBIT_NEWTON_DENSE, 2e-2, 0, 0, 0 },
+  { "S1, dense, --settle-tol 2e-2 --rtol 1e-7 --atol 1e-9 --ftol 1e-5", "orbit_S1_10ms_fast", "S1.cfg", 16,
+    ORBIT_NEWTON_DENSE, 2e-2, 1e-7, 1e-9, 1e-5 },
+  { "S1_graded24, dense, --settle-tol 2e-2", "orbit_S1g24_10ms_settle", "S1_graded24.cfg", 24, ORBIT_NEWTON_DENSE,
+    2e-2, 0, 0, 0 },
+};
+
+typedef struct {
+  double t_settle, t_integrate, t_sens, t_dir, t_linalg, t_total, cpu_total;
   double period, amplitude, max_multiplier, trivial;
-  int iters, ok;
+  long krylov_iters, products;
+  int iters, nd, ok;
 } orbit_row;
 
-static void bench_orbit(const char *root, orbit_row *r)
+static double cpu_now(void) { return (double)clock() / CLOCKS_PER_SEC; }
+
+static void bench_orbit_case(const char *root, const orbit_case *oc, orbit_row *r)
 {
   memset(r, 0, sizeof *r);
   char path[512], err[1024];
-  snprintf(path, sizeof path, "%s/models/benchmark/S1.cfg", root);
+  snprintf(path, sizeof path, "%s/models/benchmark/%s", root, oc->model);
   gallop_model *m = model_read(path, err, sizeof err);
   if (!m) { fprintf(stderr, "bench: %s\n", err); return; }
   orbit_options o;
   orbit_options_default(&o);
-  const double W = 10.0, t0 = now();
+  o.newton = oc->newton;
+  if (oc->settle_tol > 0) o.settle_tol = oc->settle_tol;
+  if (oc->rtol > 0) { o.rtol = oc->rtol; o.atol = oc->atol; }
+  if (oc->ftol > 0) o.ftol = oc->ftol;
+  const double W = 10.0, t0 = now(), c0 = cpu_now();
   orbit_ctx *c = orbit_create(m, &o, err, sizeof err);
   double *x = c ? malloc((size_t)c->nd * sizeof *x) : NULL;
   orbit_solution sol;
@@ -536,13 +564,18 @@ static void bench_orbit(const char *root, orbit_row *r)
   if (!c || !x) fprintf(stderr, "bench: orbit: %s\n", c ? "out of memory" : err);
   else if (orbit_start_settle(c, W, x, &T, &st, err, sizeof err)) fprintf(stderr, "bench: orbit start: %s\n", err);
   else {
+    r->nd = c->nd;
     r->t_settle = now() - t0;
-    if (orbit_solve(c, W, x, T, &sol)) fprintf(stderr, "bench: orbit: %s\n", sol.why);
+    if (orbit_solve(c, W, x, T, &sol)) fprintf(stderr, "bench: orbit (%s): %s\n", oc->label, sol.why);
     else {
-      const double tl = now();
-      if (floquet_compute(c->nd, sol.M, &fl, err, sizeof err)) fprintf(stderr, "bench: orbit: %s\n", err);
-      c->tm.linalg += now() - tl;
+      const double tl = now(), d0 = c->tm.directional;
+      long products = 0;
+      if (sol.krylov ? floquet_arpack(c, sol.x, sol.T, W, FLOQUET_ARPACK_NEV, &fl, &products, err, sizeof err)
+                     : floquet_compute(c->nd, sol.M, &fl, err, sizeof err))
+        fprintf(stderr, "bench: orbit: %s\n", err);
+      c->tm.linalg += now() - tl - (c->tm.directional - d0);
       r->t_total = now() - t0;
+      r->cpu_total = cpu_now() - c0;
       orbit_measures om;
       if (orbit_measure(c, sol.x, sol.T, W, &om, NULL, NULL, err, sizeof err) == 0) {
         r->ok = 1;
@@ -550,10 +583,13 @@ static void bench_orbit(const char *root, orbit_row *r)
       }
       r->period = sol.T;
       r->iters = sol.newton_iters;
+      r->krylov_iters = sol.krylov_iters;
+      r->products = sol.krylov_products + products;
       r->max_multiplier = fl.max_modulus;
       r->trivial = fl.trivial_distance;
       r->t_integrate = c->tm.integrate;
       r->t_sens = c->tm.sensitivities;
+      r->t_dir = c->tm.directional;
       r->t_linalg = c->tm.linalg;
     }
   }
@@ -562,25 +598,43 @@ static void bench_orbit(const char *root, orbit_row *r)
   free(x);
   orbit_free(c);
   model_free(m);
-  record("orbit_S1_10ms", 16, "wall_seconds_to_converged_multipliers", r->t_total, "s");
-  record("orbit_S1_10ms", 16, "seconds_settling_start", r->t_settle, "s");
-  record("orbit_S1_10ms", 16, "seconds_plain_flows", r->t_integrate, "s");
-  record("orbit_S1_10ms", 16, "seconds_sensitivity_flows", r->t_sens, "s");
-  record("orbit_S1_10ms", 16, "seconds_linear_algebra", r->t_linalg, "s");
-  record("orbit_S1_10ms", 16, "newton_iterations", r->iters, "-");
-  record("orbit_S1_10ms", 16, "amplitude_quarter", r->amplitude, "m");
-  record("orbit_S1_10ms", 16, "trivial_multiplier_distance", r->trivial, "-");
+  record(oc->bench, oc->n_el, "wall_seconds_to_converged_multipliers", r->t_total, "s");
+  record(oc->bench, oc->n_el, "cpu_seconds_to_converged_multipliers", r->cpu_total, "s");
+  record(oc->bench, oc->n_el, "seconds_settling_start", r->t_settle, "s");
+  record(oc->bench, oc->n_el, "seconds_plain_flows", r->t_integrate, "s");
+  record(oc->bench, oc->n_el, "seconds_sensitivity_flows", r->t_sens, "s");
+  record(oc->bench, oc->n_el, "seconds_directional_flows", r->t_dir, "s");
+  record(oc->bench, oc->n_el, "seconds_linear_algebra", r->t_linalg, "s");
+  record(oc->bench, oc->n_el, "newton_iterations", r->iters, "-");
+  record(oc->bench, oc->n_el, "krylov_iterations", (double)r->krylov_iters, "-");
+  record(oc->bench, oc->n_el, "directional_products", (double)r->products, "-");
+  record(oc->bench, oc->n_el, "amplitude_quarter", r->amplitude, "m");
+  record(oc->bench, oc->n_el, "trivial_multiplier_distance", r->trivial, "-");
+  fprintf(stderr, "bench: orbit %s, 10 m/s: %.2f s wall, %.2f s CPU (settle %.2f, flows %.2f, sensitivities %.2f, "
+          "directional %.2f, linear algebra %.2f), A = %.7f m\n", oc->label, r->t_total, r->cpu_total, r->t_settle,
+          r->t_integrate, r->t_sens, r->t_dir, r->t_linalg, r->amplitude);
+}
+
+/* The orbit variants, then the 600 s `gallop run` of S1 in the same process. */
+static void bench_orbit(const char *root, orbit_row *r, double *t_run600, double *cpu_run600)
+{
+  for (int k = 0; k < ORBIT_CASES; k++) bench_orbit_case(root, &orbit_cases[k], &r[k]);
   dyn_case dc;
   dyn_result dr;
-  if (dyn_case_init(&dc, root, 16, W) == 0) {
+  *t_run600 = *cpu_run600 = NAN;
+  if (dyn_case_init(&dc, root, 16, 10.0) == 0) {
+    const double c0 = cpu_now();
     dyn_case_run(&dc, &dyn_ida, 0.0, DYN_DURATION, 0, &dr);
-    r->t_run600 = dr.stats.wall_time;
-    record("orbit_S1_10ms", 16, "run_600s_wall_seconds", r->t_run600, "s");
-    record("orbit_S1_10ms", 16, "orbit_over_run_600s", r->t_total / r->t_run600, "-");
+    *cpu_run600 = cpu_now() - c0;
+    *t_run600 = dr.stats.wall_time;
+    record("orbit_S1_10ms", 16, "run_600s_wall_seconds", *t_run600, "s");
+    record("orbit_S1_10ms", 16, "run_600s_cpu_seconds", *cpu_run600, "s");
+    record("orbit_S1_10ms", 16, "orbit_over_run_600s", r[0].t_total / *t_run600, "-");
+    for (int k = 0; k < ORBIT_CASES; k++)
+      record(orbit_cases[k].bench, orbit_cases[k].n_el, "orbit_over_run_600s_cpu", r[k].cpu_total / *cpu_run600, "-");
   }
   dyn_case_free(&dc);
-  fprintf(stderr, "bench: orbit S1 10 m/s: %.2f s (settle %.2f, flows %.2f, sensitivities %.2f, linear algebra "
-          "%.2f); 600 s run %.2f s\n", r->t_total, r->t_settle, r->t_integrate, r->t_sens, r->t_linalg, r->t_run600);
+  fprintf(stderr, "bench: 600 s run %.2f s wall, %.2f s CPU\n", *t_run600, *cpu_run600);
 }
 
 static int want(const char *sel, const char *name)
@@ -647,9 +701,10 @@ int main(int argc, char **argv)
   eig_row er[4];
   memset(er, 0, sizeof er);
   if (want(sel, "eigen")) bench_eigen(root, er);
-  orbit_row orr;
-  memset(&orr, 0, sizeof orr);
-  if (want(sel, "orbit")) bench_orbit(root, &orr);
+  orbit_row orr[ORBIT_CASES];
+  double t_run600 = NAN, cpu_run600 = NAN;
+  memset(orr, 0, sizeof orr);
+  if (want(sel, "orbit")) bench_orbit(root, orr, &t_run600, &cpu_run600);
   record("bench_total", 0, "wall_seconds", now() - t_start, "s");
   fclose(csv);
 
@@ -696,12 +751,17 @@ int main(int argc, char **argv)
              er[k].t_dense, er[k].t_arpack, er[k].sigma_dense, er[k].f_dense, er[k].sigma_arpack, er[k].f_arpack);
     printf("\n");
   }
-  if (want(sel, "orbit"))
-    printf("| S1 orbit, 10 m/s | wall, s | settling start, s | plain flows, s | sensitivity flows, s | linear "
-           "algebra, s | Newton | period, s | amplitude_quarter, m | 600 s run (rtol 1e-6), s | orbit / run |\n"
-           "|---|---|---|---|---|---|---|---|---|---|---|\n| `gallop orbit` defaults | %.3g | %.3g | %.3g | %.3g | "
-           "%.3g | %d | %.6g | %.6g | %.3g | %.1f |\n\n", orr.t_total, orr.t_settle, orr.t_integrate, orr.t_sens,
-           orr.t_linalg, orr.iters, orr.period, orr.amplitude, orr.t_run600, orr.t_total / orr.t_run600);
+  if (want(sel, "orbit")) {
+    printf("| orbit at 10 m/s | unknowns | CPU, s | wall, s | settling start, s | plain flows, s | sensitivity flows, s "
+           "| directional flows, s | linear algebra, s | Newton (GMRES) | M v products | amplitude_quarter, m | "
+           "CPU orbit / run |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (int k = 0; k < ORBIT_CASES; k++)
+      printf("| %s | %d | %.3g | %.3g | %.3g | %.3g | %.3g | %.3g | %.3g | %d (%ld) | %ld | %.7f | %.2f |\n",
+             orbit_cases[k].label, orr[k].nd, orr[k].cpu_total, orr[k].t_total, orr[k].t_settle, orr[k].t_integrate,
+             orr[k].t_sens, orr[k].t_dir, orr[k].t_linalg, orr[k].iters, orr[k].krylov_iters, orr[k].products,
+             orr[k].amplitude, orr[k].cpu_total / cpu_run600);
+    printf("| S1, 600 s `gallop run` (IDA, rtol 1e-6) | | %.3g | %.3g | | | | | | | | | 1 |\n\n", cpu_run600, t_run600);
+  }
   printf("bench total: %.0f s\n", now() - t_start);
   return 0;
 }

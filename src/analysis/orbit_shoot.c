@@ -35,6 +35,7 @@ void orbit_options_default(orbit_options *o)
   o->t_max = 3000.0;
   o->sens_errcon = 0;
   o->newton = ORBIT_NEWTON_AUTO;
+  o->settle_tol = 0.0;
 }
 
 orbit_ctx *orbit_create(gallop_model *m, const orbit_options *o, char *err, size_t errlen)
@@ -45,6 +46,7 @@ orbit_ctx *orbit_create(gallop_model *m, const orbit_options *o, char *err, size
   sweep_options so;
   sweep_options_default(&so);
   so.t_max = o->t_max;
+  if (o->settle_tol > 0.0) so.tol = o->settle_tol;
   c->sw = sweep_create(m, &so, err, errlen);
   if (!c->sw) { free(c); return NULL; }
   c->sc = sweep_stability(c->sw);

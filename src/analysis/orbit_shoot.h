@@ -53,6 +53,9 @@ typedef struct {
   int sens_errcon;          /* 1: the sensitivities in IDAS's error test (0: the
                                steps are the state's; see docs/orbits.md)       */
   int newton;               /* ORBIT_NEWTON_*: the shooting Jacobian (auto)      */
+  double settle_tol;        /* settling start: the cycle detector's relative
+                               amplitude change (0: the sweep's, 2e-3); Newton
+                               converges the rest (docs/orbits.md section 8)   */
 } orbit_options;
 
 /* The Newton linear solver of orbit_solve (orbit_krylov.h; docs/orbits.md):

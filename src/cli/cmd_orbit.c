@@ -64,6 +64,9 @@ static const cli_option orbit_opts[] = {
   { "--newton", "dense|krylov|auto", CLI_STRING, offsetof(orbit_args, newton), 0,
     "shooting Jacobian: dense M from nd sensitivities, or matrix-free GMRES with\n"
     "one sensitivity per product (auto: krylov above 400 unknowns; docs/orbits.md)" },
+  { "--settle-tol", "R", CLI_DOUBLE, offsetof(orbit_args, o.settle_tol), CLI_POSITIVE,
+    "settling start: stop at this relative change of the cycle amplitude (default\n"
+    "the sweep's 2e-3); Newton converges the rest" },
   { "--multipliers-count", "K", CLI_INT, offsetof(orbit_args, mult_count), 0,
     "after a krylov solve: the K largest multipliers by ARPACK (default 6)" },
   CLI_END
