@@ -78,6 +78,7 @@ static int orbit_parse(int argc, char **argv, orbit_args *a, const char **model)
   memset(a, 0, sizeof *a);
   a->W = a->period_guess = NAN;
   orbit_options_default(&a->o);
+  a->mult_count = FLOQUET_ARPACK_NEV;
   const int rc = cli_parse(&cli_cmd_orbit, argc, argv, a, model);
   if (rc) return rc;
   if (a->sens_errcon) a->o.sens_errcon = 1;
@@ -91,7 +92,6 @@ static int orbit_parse(int argc, char **argv, orbit_args *a, const char **model)
     }
     a->o.newton = k;   /* ORBIT_NEWTON_DENSE, _KRYLOV, _AUTO */
   }
-  if (!a->mult_count) a->mult_count = FLOQUET_ARPACK_NEV;
   if (a->mult_count < 1) {
     fprintf(stderr, "gallop orbit: --multipliers-count must be >= 1\n");
     return 2;
@@ -271,7 +271,8 @@ const cli_command cli_cmd_orbit = {
   "one periodic galloping orbit by shooting, and its Floquet multipliers",
   "Single shooting on the DAE: the differential state on a section and the period,\n"
   "Newton with KINSOL, the monodromy from IDAS forward sensitivities, the Floquet\n"
-  "multipliers by LAPACK dgeev (docs/orbits.md). Summary: period, amplitude_quarter\n"
+  "multipliers by LAPACK dgeev; or matrix-free Newton-Krylov (--newton krylov)\n"
+  "with the largest multipliers by ARPACK (docs/orbits.md). Summary: period, amplitude_quarter\n"
   "(_y, _z), amplitude_mid, max_tension, min_tension, stable, max_multiplier,\n"
   "trivial_multiplier, newton_iterations, residual and the time split.\n",
   orbit_opts, cmd_orbit
