@@ -532,6 +532,7 @@ static const orbit_case orbit_cases[ORBIT_CASES] = {
 
 typedef struct {
   double t_settle, t_integrate, t_sens, t_dir, t_linalg, t_total, cpu_total;
+  double cpu_settle, cpu_integrate, cpu_sens, cpu_dir, cpu_rest;   /* CPU split */
   double period, amplitude, max_multiplier, trivial;
   long krylov_iters, products;
   int iters, nd, ok;
@@ -566,6 +567,7 @@ static void bench_orbit_case(const char *root, const orbit_case *oc, orbit_row *
   else {
     r->nd = c->nd;
     r->t_settle = now() - t0;
+    r->cpu_settle = cpu_now() - c0;
     if (orbit_solve(c, W, x, T, &sol)) fprintf(stderr, "bench: orbit (%s): %s\n", oc->label, sol.why);
     else {
       const double tl = now(), d0 = c->tm.directional;
@@ -591,6 +593,10 @@ static void bench_orbit_case(const char *root, const orbit_case *oc, orbit_row *
       r->t_sens = c->tm.sensitivities;
       r->t_dir = c->tm.directional;
       r->t_linalg = c->tm.linalg;
+      r->cpu_integrate = c->tm.cpu_integrate;
+      r->cpu_sens = c->tm.cpu_sensitivities;
+      r->cpu_dir = c->tm.cpu_directional;
+      r->cpu_rest = r->cpu_total - r->cpu_settle - r->cpu_integrate - r->cpu_sens - r->cpu_dir;
     }
   }
   floquet_free(&fl);
@@ -605,14 +611,19 @@ static void bench_orbit_case(const char *root, const orbit_case *oc, orbit_row *
   record(oc->bench, oc->n_el, "seconds_sensitivity_flows", r->t_sens, "s");
   record(oc->bench, oc->n_el, "seconds_directional_flows", r->t_dir, "s");
   record(oc->bench, oc->n_el, "seconds_linear_algebra", r->t_linalg, "s");
+  record(oc->bench, oc->n_el, "cpu_seconds_settling_start", r->cpu_settle, "s");
+  record(oc->bench, oc->n_el, "cpu_seconds_plain_flows", r->cpu_integrate, "s");
+  record(oc->bench, oc->n_el, "cpu_seconds_sensitivity_flows", r->cpu_sens, "s");
+  record(oc->bench, oc->n_el, "cpu_seconds_directional_flows", r->cpu_dir, "s");
+  record(oc->bench, oc->n_el, "cpu_seconds_linear_algebra_and_setup", r->cpu_rest, "s");
   record(oc->bench, oc->n_el, "newton_iterations", r->iters, "-");
   record(oc->bench, oc->n_el, "krylov_iterations", (double)r->krylov_iters, "-");
   record(oc->bench, oc->n_el, "directional_products", (double)r->products, "-");
   record(oc->bench, oc->n_el, "amplitude_quarter", r->amplitude, "m");
   record(oc->bench, oc->n_el, "trivial_multiplier_distance", r->trivial, "-");
-  fprintf(stderr, "bench: orbit %s, 10 m/s: %.2f s wall, %.2f s CPU (settle %.2f, flows %.2f, sensitivities %.2f, "
-          "directional %.2f, linear algebra %.2f), A = %.7f m\n", oc->label, r->t_total, r->cpu_total, r->t_settle,
-          r->t_integrate, r->t_sens, r->t_dir, r->t_linalg, r->amplitude);
+  fprintf(stderr, "bench: orbit %s, 10 m/s: %.2f s wall, %.2f s CPU (CPU: settle %.2f, flows %.2f, sensitivities "
+          "%.2f, directional %.2f, set-up and linear algebra %.2f), A = %.7f m\n", oc->label, r->t_total,
+          r->cpu_total, r->cpu_settle, r->cpu_integrate, r->cpu_sens, r->cpu_dir, r->cpu_rest, r->amplitude);
 }
 
 /* The orbit variants, then the 600 s `gallop run` of S1 in the same process. */
@@ -752,15 +763,15 @@ int main(int argc, char **argv)
     printf("\n");
   }
   if (want(sel, "orbit")) {
-    printf("| orbit at 10 m/s | unknowns | CPU, s | wall, s | settling start, s | plain flows, s | sensitivity flows, s "
-           "| directional flows, s | linear algebra, s | Newton (GMRES) | M v products | amplitude_quarter, m | "
-           "CPU orbit / run |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    printf("| orbit at 10 m/s (CPU s) | unknowns | total | settling start | plain flows | sensitivity flows "
+           "| directional flows | set-up + linear algebra | wall, s | Newton (GMRES) | M v products | "
+           "amplitude_quarter, m | CPU orbit / run |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (int k = 0; k < ORBIT_CASES; k++)
       printf("| %s | %d | %.3g | %.3g | %.3g | %.3g | %.3g | %.3g | %.3g | %d (%ld) | %ld | %.7f | %.2f |\n",
-             orbit_cases[k].label, orr[k].nd, orr[k].cpu_total, orr[k].t_total, orr[k].t_settle, orr[k].t_integrate,
-             orr[k].t_sens, orr[k].t_dir, orr[k].t_linalg, orr[k].iters, orr[k].krylov_iters, orr[k].products,
-             orr[k].amplitude, orr[k].cpu_total / cpu_run600);
-    printf("| S1, 600 s `gallop run` (IDA, rtol 1e-6) | | %.3g | %.3g | | | | | | | | | 1 |\n\n", cpu_run600, t_run600);
+             orbit_cases[k].label, orr[k].nd, orr[k].cpu_total, orr[k].cpu_settle, orr[k].cpu_integrate,
+             orr[k].cpu_sens, orr[k].cpu_dir, orr[k].cpu_rest, orr[k].t_total, orr[k].iters, orr[k].krylov_iters,
+             orr[k].products, orr[k].amplitude, orr[k].cpu_total / cpu_run600);
+    printf("| S1, 600 s `gallop run` (IDA, rtol 1e-6) | | %.3g | | | | | | %.3g | | | | 1 |\n\n", cpu_run600, t_run600);
   }
   printf("bench total: %.0f s\n", now() - t_start);
   return 0;

@@ -17,6 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sundials/sundials_context.h>
+#include <time.h>
 #include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
@@ -276,7 +277,7 @@ static void flag_text(int rc, char *buf, size_t len)
 static int flow_sens(orbit_ctx *c, const double *x0, double T, double W, double *xT, double *fT, double *f0,
                      int nv, const double *V, double *MV, double *xW, char *err, size_t errlen)
 {
-  const double w0 = dyn_clock();
+  const double w0 = dyn_clock(), cpu0 = (double)clock() / CLOCKS_PER_SEC;
   const int n = c->n, nd = c->nd;
   const int Ns = MV ? nv + (xW ? 1 : 0) : 0;
   flow_data fd = { c, W, nv, 0, "", 0, NULL, NULL };
@@ -394,10 +395,10 @@ fail:
   if (ctx) SUNContext_Free(&ctx);
   free(atolS);
   free(fd.yc);
-  const double dt = dyn_clock() - w0;
-  if (Ns && V) { c->tm.directional += dt; c->tm.dir_flows++; }
-  else if (Ns) { c->tm.sensitivities += dt; c->tm.sens_flows++; }
-  else { c->tm.integrate += dt; c->tm.flows++; }
+  const double dt = dyn_clock() - w0, dcpu = (double)clock() / CLOCKS_PER_SEC - cpu0;
+  if (Ns && V) { c->tm.directional += dt; c->tm.cpu_directional += dcpu; c->tm.dir_flows++; }
+  else if (Ns) { c->tm.sensitivities += dt; c->tm.cpu_sensitivities += dcpu; c->tm.sens_flows++; }
+  else { c->tm.integrate += dt; c->tm.cpu_integrate += dcpu; c->tm.flows++; }
   return status;
 }
 

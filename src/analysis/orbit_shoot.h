@@ -75,6 +75,9 @@ typedef struct {
   double directional;       /* s: flows with a few directional sensitivities
                                (Krylov products, ARPACK)                         */
   long flows, sens_flows, dir_flows;
+  double cpu_integrate, cpu_sensitivities, cpu_directional;   /* the same flows'
+                               process CPU time, s (the bench's split on a
+                               loaded machine)                                  */
 } orbit_timing;
 
 typedef struct {
