@@ -36,9 +36,13 @@
  *                N = 64 ... 1024 elements (dense up to N = 256);
  *   orbit_*      one periodic orbit of S1 at 10 m/s as `gallop orbit`
  *                (settled start, shooting with IDAS sensitivities, dgeev),
- *                with its time split (settling, plain flows, sensitivity
- *                flows, dense linear algebra), against the 600 s `gallop
- *                run` at rtol 1e-6 of the dynamics section run again here.
+ *                and its variants (orbit_cases: matrix-free Newton-Krylov
+ *                with ARPACK multipliers, a looser settling start, looser
+ *                IDAS tolerances, S1_graded24), each with its time split
+ *                (settling, plain flows, sensitivity flows, directional
+ *                flows, linear algebra; wall and process CPU), against the
+ *                600 s `gallop run` at rtol 1e-6 of the dynamics section run
+ *                again here (the ratios in CPU time).
  *
  * An optional second argument selects sections by name (comma separated:
  * scaling, continuation, sweep, dynamics, jacobian, eigen, orbit, and ida600:

@@ -65,7 +65,7 @@ typedef struct {
  * auto: krylov when nd > ORBIT_KRYLOV_ABOVE.  The arclength corrector
  * (orbit_solve_arc, the branch) is always dense. */
 enum { ORBIT_NEWTON_DENSE, ORBIT_NEWTON_KRYLOV, ORBIT_NEWTON_AUTO };
-#define ORBIT_KRYLOV_ABOVE 400
+#define ORBIT_KRYLOV_ABOVE 1500   /* dense measured faster at 135 and 423 (docs/orbits.md section 8) */
 
 void orbit_options_default(orbit_options *o);
 

@@ -63,7 +63,7 @@ static const cli_option orbit_opts[] = {
     "include the sensitivities in IDAS' error test (docs/orbits.md)" },
   { "--newton", "dense|krylov|auto", CLI_STRING, offsetof(orbit_args, newton), 0,
     "shooting Jacobian: dense M from nd sensitivities, or matrix-free GMRES with\n"
-    "one sensitivity per product (auto: krylov above 400 unknowns; docs/orbits.md)" },
+    "one sensitivity per product (auto: krylov above 1500 unknowns; docs/orbits.md)" },
   { "--settle-tol", "R", CLI_DOUBLE, offsetof(orbit_args, o.settle_tol), CLI_POSITIVE,
     "settling start: stop at this relative change of the cycle amplitude (default\n"
     "the sweep's 2e-3); Newton converges the rest" },
