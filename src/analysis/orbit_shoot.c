@@ -17,9 +17,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sundials/sundials_context.h>
-#include <time.h>
 #include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
+#include <time.h>
 
 #include "../core/nvector_fast.h"
 #include "cable_measures.h"
