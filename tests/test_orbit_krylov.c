@@ -24,7 +24,7 @@
 
 static orbit_ctx *make_ctx(gallop_model **m, double *W)
 {
-  *m = orbit_test_model(8, 0.05, 0.3, "den_hartog.csv");
+  *m = orbit_test_den_hartog("den_hartog.csv");
   double f;
   *W = 1.1 * orbit_test_onset(*m, &f);
   orbit_options o;
@@ -32,10 +32,7 @@ static orbit_ctx *make_ctx(gallop_model **m, double *W)
   o.rtol = 1e-10;
   o.atol = 1e-12;
   o.ftol = 1e-7;
-  char err[1024];
-  orbit_ctx *c = orbit_create(*m, &o, err, sizeof err);
-  cr_assert_not_null(c, "%s", err);
-  return c;
+  return orbit_test_ctx(*m, &o);
 }
 
 /* Scaled max-norm distance of two section states, relative to the scales. */
