@@ -433,6 +433,47 @@ int orbit_dense_pattern(int N, sunindextype **colptr, sunindextype **rowind)
   return 0;
 }
 
+int orbit_phase_weights(orbit_ctx *c, const double *x, double T, double W, double *w, char *why, size_t len)
+{
+  const int nd = c->nd;
+  double *xT = malloc((size_t)nd * sizeof *xT), *f = malloc((size_t)nd * sizeof *f);
+  int status = 1;
+  if (!xT || !f) { snprintf(why, len, "orbit: out of memory"); goto done; }
+  if (orbit_flow(c, x, 1e-6 * T, W, xT, NULL, f, NULL, NULL, why, len)) goto done;
+  /* on the translations and velocities only: differential rotations relax
+   * at ~1/b, so off the orbit their rates would dominate f_ref and tilt the
+   * section until it nearly contains the orbit's own flow direction */
+  double nrm = 0.0;
+  for (int k = 0; k < nd; k++) {
+    const int i = c->didx[k];
+    if (i < c->s->nq && !c->s->is_trans[i]) f[k] = 0.0;
+    nrm += pow(f[k] / c->scale[k], 2);
+  }
+  nrm = sqrt(nrm);
+  if (!(nrm > 0.0)) { snprintf(why, len, "orbit: the start is an equilibrium (no flow)"); goto done; }
+  for (int k = 0; k < nd; k++) w[k] = f[k] / (c->scale[k] * c->scale[k] * nrm);
+  status = 0;
+done:
+  free(xT);
+  free(f);
+  return status;
+}
+
+int orbit_is_equilibrium(const orbit_ctx *c, double W, const double *xs, const double *x0, char *why, size_t len)
+{
+  double dev = 0.0, dev0 = 0.0;
+  for (int k = 0; k < c->nd; k++) {
+    const int i = c->didx[k];
+    if (i >= c->s->nq || !c->s->is_trans[i]) continue;
+    dev = fmax(dev, fabs(xs[k] - c->sc->q[i]));
+    dev0 = fmax(dev0, fabs(x0[k] - c->sc->q[i]));
+  }
+  if (!(dev < 1e-3 * dev0)) return 0;
+  snprintf(why, len, "Newton (W = %g m/s) converged to the static equilibrium (largest translation from it %.3g m, "
+           "%.3g m at the start): start nearer the orbit", W, dev, dev0);
+  return 1;
+}
+
 int orbit_solve(orbit_ctx *c, double W, const double *x, double T, orbit_solution *sol)
 {
   return orbit_solve_arc(c, W, x, T, NULL, sol);
@@ -465,19 +506,7 @@ int orbit_solve_arc(orbit_ctx *c, double W, const double *x, double T, const orb
   /* the phase condition: through the start, normal to the flow there */
   memcpy(xref, x, (size_t)nd * sizeof *xref);
   sd.xref = xref;
-  if (orbit_flow(c, x, 1e-6 * T, W, sd.xT, NULL, sd.fT, NULL, NULL, sol->why, sizeof sol->why)) goto done;
-  /* on the translations and velocities only: differential rotations relax
-   * at ~1/b, so off the orbit their rates would dominate f_ref and tilt the
-   * section until it nearly contains the orbit's own flow direction */
-  double nrm = 0.0;
-  for (int k = 0; k < nd; k++) {
-    const int i = c->didx[k];
-    if (i < c->s->nq && !c->s->is_trans[i]) sd.fT[k] = 0.0;
-    nrm += pow(sd.fT[k] / c->scale[k], 2);
-  }
-  nrm = sqrt(nrm);
-  if (!(nrm > 0.0)) { snprintf(sol->why, sizeof sol->why, "orbit: the start is an equilibrium (no flow)"); goto done; }
-  for (int k = 0; k < nd; k++) sd.w[k] = sd.fT[k] / (c->scale[k] * c->scale[k] * nrm);
+  if (orbit_phase_weights(c, x, T, W, sd.w, sol->why, sizeof sol->why)) goto done;
   memcpy(u, x, (size_t)nd * sizeof *u);
   u[nd] = T;
   for (int k = 0; k < nd; k++) us[k] = fs[k] = 1.0 / c->scale[k];
@@ -509,20 +538,7 @@ int orbit_solve_arc(orbit_ctx *c, double W, const double *x, double T, const orb
     goto done;
   }
   /* the static equilibrium also solves the shooting equations (for any T) */
-  if (!arc) {
-    double dev = 0.0, dev0 = 0.0;
-    for (int k = 0; k < nd; k++) {
-      const int i = c->didx[k];
-      if (i >= c->s->nq || !c->s->is_trans[i]) continue;
-      dev = fmax(dev, fabs(sol->x[k] - c->sc->q[i]));
-      dev0 = fmax(dev0, fabs(x[k] - c->sc->q[i]));
-    }
-    if (dev < 1e-3 * dev0) {
-      snprintf(sol->why, sizeof sol->why, "Newton (W = %g m/s) converged to the static equilibrium (largest "
-               "translation from it %.3g m, %.3g m at the start): start nearer the orbit", W, dev, dev0);
-      goto done;
-    }
-  }
+  if (!arc && orbit_is_equilibrium(c, W, sol->x, x, sol->why, sizeof sol->why)) goto done;
   /* the monodromy at the solution */
   if (orbit_flow(c, sol->x, sol->T, sol->W, sd.xT, NULL, NULL, sol->M, NULL, sol->why, sizeof sol->why)) goto done;
   status = 0;

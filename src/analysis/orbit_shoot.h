@@ -128,6 +128,16 @@ void orbit_solution_free(orbit_solution *s);
  * last iterate kept, why says what failed). */
 int orbit_solve(orbit_ctx *c, double W, const double *x, double T, orbit_solution *sol);
 
+/* Pieces of the Newton problems shared by single and multiple shooting
+ * (orbit_multishoot.h).  The phase weights w (nd) of the condition
+ * <w, x0 - x_ref> = 0 at the start x (period guess T): f_ref = x'(0) there,
+ * on the translations and velocities only, w = f_ref / (scale^2 |f_ref|_S).
+ * 0, or 1 with the reason in why (no flow: an equilibrium). */
+int orbit_phase_weights(orbit_ctx *c, const double *x, double T, double W, double *w, char *why, size_t len);
+/* 1 (the reason in why) if the solution xs is the static equilibrium (its
+ * largest translation from it below 1e-3 of the start x0's), else 0. */
+int orbit_is_equilibrium(const orbit_ctx *c, double W, const double *xs, const double *x0, char *why, size_t len);
+
 /* The pseudo-arclength variant (the branch's corrector): unknowns
  * u = (x0, T, W) (nd + 2) and the extra equation
  *   sum_k tau_k D_k (u_k - upred_k) = 0,

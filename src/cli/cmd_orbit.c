@@ -1,8 +1,9 @@
 /*
  * cmd_orbit.c -- `gallop orbit MODEL --wind W [--perturb MODE:AMP]
- * [--period-guess T] [--out FILE] [--multipliers FILE] [options]`: one
- * periodic galloping orbit by shooting with IDAS sensitivities and Newton
- * (orbit_shoot.h), and its Floquet multipliers (floquet.h).
+ * [--period-guess T] [--segments K] [--out FILE] [--multipliers FILE]
+ * [options]`: one periodic galloping orbit by single shooting (or multiple
+ * shooting on K segments, orbit_multishoot.h) with IDAS sensitivities and
+ * Newton (orbit_shoot.h), and its Floquet multipliers (floquet.h).
  *
  *   start  default: the least stable mode integrated with IDA until the
  *          sweep's cycle detector calls the motion periodic; --perturb: the
@@ -27,6 +28,7 @@
 
 #include "analysis/floquet.h"
 #include "analysis/onset.h"
+#include "analysis/orbit_multishoot.h"
 #include "analysis/orbit_shoot.h"
 #include "cli.h"
 #include "out_run.h"
@@ -34,7 +36,7 @@
 typedef struct {
   const char *out, *mult, *perturb, *envelope, *vtk;
   double W, period_guess;
-  int sens_errcon;
+  int sens_errcon, segments;
   orbit_options o;
 } orbit_args;
 
@@ -58,6 +60,9 @@ static const cli_option orbit_opts[] = {
   { "--max-iters", "N", CLI_INT, offsetof(orbit_args, o.max_iters), 0, "Newton iterations allowed (>= 1)" },
   { "--samples", "N", CLI_INT, offsetof(orbit_args, o.samples), 0, "samples of the period for the measures (>= 8)" },
   { "--t-max", "T", CLI_DOUBLE, offsetof(orbit_args, o.t_max), CLI_POSITIVE, "time limit of the settling run, s" },
+  { "--segments", "K", CLI_INT, offsetof(orbit_args, segments), 0,
+    "multiple shooting on K segments of T/K (default 1: single shooting), for\n"
+    "orbits single shooting cannot converge (docs/orbits.md)" },
   { "--sens-errcon", NULL, CLI_FLAG, offsetof(orbit_args, sens_errcon), 0,
     "include the sensitivities in IDAS' error test (docs/orbits.md)" },
   CLI_END
@@ -68,13 +73,14 @@ static int orbit_parse(int argc, char **argv, orbit_args *a, const char **model)
 {
   memset(a, 0, sizeof *a);
   a->W = a->period_guess = NAN;
+  a->segments = 1;
   orbit_options_default(&a->o);
   const int rc = cli_parse(&cli_cmd_orbit, argc, argv, a, model);
   if (rc) return rc;
   if (a->sens_errcon) a->o.sens_errcon = 1;
   if (cli_require(&cli_cmd_orbit, "--wind", isnan(a->W) ? NULL : &a->W)) return 2;
-  if (a->o.max_iters < 1 || a->o.samples < 8) {
-    fprintf(stderr, "gallop orbit: --max-iters must be >= 1 and --samples >= 8\n");
+  if (a->o.max_iters < 1 || a->o.samples < 8 || a->segments < 1) {
+    fprintf(stderr, "gallop orbit: --max-iters and --segments must be >= 1 and --samples >= 8\n");
     return 2;
   }
   return 0;
@@ -126,7 +132,11 @@ static int cmd_orbit(int argc, char **argv)
   if (!x) goto done;
   printf("model = %s\n", m->path);
   printf("wind_speed = %.6g m/s\n", a.W);
-  printf("unknowns = %d (differential state on the section) + period\n", c->nd);
+  if (a.segments > 1) {
+    printf("segments = %d\n", a.segments);
+    printf("unknowns = %d (differential state at %d points) + period\n", a.segments * c->nd, a.segments);
+  } else
+    printf("unknowns = %d (differential state on the section) + period\n", c->nd);
   printf("integrator = IDAS, rtol %.3g, atol %.3g, staggered sensitivities%s\n", a.o.rtol, a.o.atol,
          a.o.sens_errcon ? " in the error test" : " (not in the error test)");
   fflush(stdout);
@@ -148,7 +158,16 @@ static int cmd_orbit(int argc, char **argv)
   const double t_start = dyn_clock() - t0;
   if (!isnan(a.period_guess)) T = a.period_guess;
   fflush(stdout);
-  if (orbit_solve(c, a.W, x, T, &sol)) {
+  int failed;
+  if (a.segments > 1) {
+    double *X = malloc((size_t)a.segments * c->nd * sizeof *X);
+    if (!X) goto done;
+    failed = orbit_mshoot_start(c, a.W, a.segments, x, T, X, sol.why, sizeof sol.why) ||
+             orbit_msolve(c, a.W, a.segments, X, T, &sol, NULL);
+    free(X);
+  } else
+    failed = orbit_solve(c, a.W, x, T, &sol);
+  if (failed) {
     fprintf(stderr, "gallop orbit: %s\n", sol.why);
     printf("converged = no\n");
     printf("newton_iterations = %d\n", sol.newton_iters);
@@ -234,7 +253,8 @@ done:
 const cli_command cli_cmd_orbit = {
   "orbit", "MODEL --wind W [options]",
   "one periodic galloping orbit by shooting, and its Floquet multipliers",
-  "Single shooting on the DAE: the differential state on a section and the period,\n"
+  "Single shooting on the DAE: the differential state on a section and the period\n"
+  "(--segments K: multiple shooting, the states at K points and the period),\n"
   "Newton with KINSOL, the monodromy from IDAS forward sensitivities, the Floquet\n"
   "multipliers by LAPACK dgeev (docs/orbits.md). Summary: period, amplitude_quarter\n"
   "(_y, _z), amplitude_mid, max_tension, min_tension, stable, max_multiplier,\n"
