@@ -20,6 +20,21 @@
 #include "test_orbit_util.h"
 #include "test_util.h"
 
+/* The orbit context at the tight tolerances of test_orbit.c (rtol 1e-10,
+ * atol 1e-12) and Newton tolerance ftol. */
+static orbit_ctx *tight_ctx(gallop_model *m, double ftol)
+{
+  orbit_options o;
+  orbit_options_default(&o);
+  o.rtol = 1e-10;
+  o.atol = 1e-12;
+  o.ftol = ftol;
+  char err[1024];
+  orbit_ctx *c = orbit_create(m, &o, err, sizeof err);
+  cr_assert_not_null(c, "%s", err);
+  return c;
+}
+
 /* The dense N x N copy (column-major) of the CSC values. */
 static void dense_copy(int N, const sunindextype *colptr, const sunindextype *rowind, const double *v, double *D)
 {
@@ -54,13 +69,8 @@ static double worst_difference(int N, const double *J, const double *FD, const i
 Test(orbit_multishoot, jacobian_against_central_differences, .timeout = 120)
 {
   gallop_model *m = orbit_test_model(8, 0.05, 0.3, "den_hartog.csv");
-  orbit_options o;
-  orbit_options_default(&o);
-  o.rtol = 1e-10;
-  o.atol = 1e-12;
+  orbit_ctx *c = tight_ctx(m, 1e-6);
   char err[1024];
-  orbit_ctx *c = orbit_create(m, &o, err, sizeof err);
-  cr_assert_not_null(c, "%s", err);
   const double W = 11.5;
   const int nd = c->nd, K = 3, N = K * nd + 1;
   double *x = malloc(nd * sizeof *x), T;
@@ -137,14 +147,8 @@ static int by_modulus(const void *a, const void *b)
 Test(orbit_multishoot, three_segments_give_the_single_shooting_orbit, .timeout = 180)
 {
   gallop_model *m = orbit_test_model(8, 0.05, 0.3, "den_hartog.csv");
-  orbit_options o;
-  orbit_options_default(&o);
-  o.rtol = 1e-10;
-  o.atol = 1e-12;
-  o.ftol = 1e-7;
+  orbit_ctx *c = tight_ctx(m, 1e-7);
   char err[1024];
-  orbit_ctx *c = orbit_create(m, &o, err, sizeof err);
-  cr_assert_not_null(c, "%s", err);
   const double W = 12.24;
   const int nd = c->nd, K = 3;
   double *x = malloc(nd * sizeof *x), T, *X = malloc((size_t)K * nd * sizeof *X);

@@ -16,7 +16,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "newton_kinsol.h"
 
 struct orbit_mshoot {
   orbit_ctx *c;
@@ -220,7 +219,6 @@ int orbit_msolve(orbit_ctx *c, double W, int K, const double *X, double T, orbit
   sol->M = malloc((size_t)nd * nd * sizeof *sol->M);
   double *u = malloc((size_t)N * sizeof *u), *us = malloc((size_t)N * sizeof *us);
   double *fs = malloc((size_t)N * sizeof *fs);
-  newton_kinsol *nk = NULL;
   orbit_mshoot *ms = NULL;
   int status = 1;
   if (!sol->x || !sol->M || !u || !us || !fs) { snprintf(sol->why, sizeof sol->why, "orbit: out of memory"); goto done; }
@@ -232,15 +230,9 @@ int orbit_msolve(orbit_ctx *c, double W, int K, const double *X, double T, orbit
     for (int i = 0; i < nd; i++) us[(size_t)k * nd + i] = fs[(size_t)k * nd + i] = 1.0 / c->scale[i];
   us[K * nd] = 1.0 / T;
   fs[K * nd] = 1.0;
-  char err[256];
-  nk = nk_create(N, ms->nnz, ms->colptr, ms->rowind, ms_G, ms_J, ms, c->o.max_iters, c->o.ftol, err, sizeof err);
-  if (!nk) { snprintf(sol->why, sizeof sol->why, "%s", err); goto done; }
-  /* a Jacobian costs K segment flows with nd sensitivities: reuse it */
-  nk_set_max_setup_calls(nk, 4);
   nk_report rep;
-  const double t0 = dyn_clock(), f0 = c->tm.integrate + c->tm.sensitivities;
-  const int rc = nk_solve(nk, u, us, fs, &rep);
-  c->tm.linalg += dyn_clock() - t0 - (c->tm.integrate + c->tm.sensitivities - f0);
+  const int rc = orbit_newton(c, N, ms->nnz, ms->colptr, ms->rowind, ms_G, ms_J, ms, u, us, fs, &rep);
+  if (rc < 0) { snprintf(sol->why, sizeof sol->why, "%s", rep.why); goto done; }
   memcpy(sol->x, u, (size_t)nd * sizeof *u);
   if (Xout) memcpy(Xout, u, (size_t)K * nd * sizeof *u);
   sol->T = u[K * nd];
@@ -260,7 +252,6 @@ int orbit_msolve(orbit_ctx *c, double W, int K, const double *X, double T, orbit
   status = 0;
 done:
   if (ms) memcpy(c->yalg, ms->yalg, (size_t)c->n * sizeof *c->yalg);   /* consistent with x_1 */
-  nk_free(nk);
   orbit_mshoot_free(ms);
   free(u); free(us); free(fs);
   return status;

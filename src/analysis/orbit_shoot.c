@@ -474,6 +474,23 @@ int orbit_is_equilibrium(const orbit_ctx *c, double W, const double *xs, const d
   return 1;
 }
 
+int orbit_newton(orbit_ctx *c, sunindextype N, sunindextype nnz, const sunindextype *colptr,
+                 const sunindextype *rowind, nk_residual_fn G, nk_jacobian_fn J, void *user, double *u,
+                 const double *us, const double *fs, nk_report *rep)
+{
+  memset(rep, 0, sizeof *rep);
+  newton_kinsol *nk = nk_create(N, nnz, colptr, rowind, G, J, user, c->o.max_iters, c->o.ftol, rep->why,
+                                sizeof rep->why);
+  if (!nk) return -1;
+  /* a Jacobian costs nd sensitivities: reuse it over a few iterations */
+  nk_set_max_setup_calls(nk, 4);
+  const double t0 = dyn_clock(), f0 = c->tm.integrate + c->tm.sensitivities;
+  const int rc = nk_solve(nk, u, us, fs, rep);
+  c->tm.linalg += dyn_clock() - t0 - (c->tm.integrate + c->tm.sensitivities - f0);
+  nk_free(nk);
+  return rc;
+}
+
 int orbit_solve(orbit_ctx *c, double W, const double *x, double T, orbit_solution *sol)
 {
   return orbit_solve_arc(c, W, x, T, NULL, sol);
@@ -496,7 +513,6 @@ int orbit_solve_arc(orbit_ctx *c, double W, const double *x, double T, const orb
   sd.xW = malloc((size_t)nd * sizeof *sd.xW);
   sd.M = sol->M;
   sunindextype *colptr = NULL, *rowind = NULL;
-  newton_kinsol *nk = NULL;
   int status = 1;
   if (!sol->x || !sol->M || !u || !us || !fs || !xref || !sd.w || !sd.xT || !sd.fT || !sd.xW ||
       orbit_dense_pattern(N, &colptr, &rowind)) {
@@ -517,16 +533,9 @@ int orbit_solve_arc(orbit_ctx *c, double W, const double *x, double T, const orb
     us[nd + 1] = arc->D[nd + 1];
     fs[nd + 1] = 1.0;
   }
-  char err[256];
-  nk = nk_create(N, (sunindextype)N * N, colptr, rowind, shoot_G, shoot_J, &sd, c->o.max_iters, c->o.ftol,
-                 err, sizeof err);
-  if (!nk) { snprintf(sol->why, sizeof sol->why, "%s", err); goto done; }
-  /* a Jacobian costs nd sensitivities: reuse it over a few iterations */
-  nk_set_max_setup_calls(nk, 4);
   nk_report rep;
-  const double t0 = dyn_clock(), f0 = c->tm.integrate + c->tm.sensitivities;
-  const int rc = nk_solve(nk, u, us, fs, &rep);
-  c->tm.linalg += dyn_clock() - t0 - (c->tm.integrate + c->tm.sensitivities - f0);
+  const int rc = orbit_newton(c, N, (sunindextype)N * N, colptr, rowind, shoot_G, shoot_J, &sd, u, us, fs, &rep);
+  if (rc < 0) { snprintf(sol->why, sizeof sol->why, "%s", rep.why); goto done; }
   memcpy(sol->x, u, (size_t)nd * sizeof *u);
   sol->T = u[nd];
   if (arc) sol->W = u[nd + 1];
@@ -543,7 +552,6 @@ int orbit_solve_arc(orbit_ctx *c, double W, const double *x, double T, const orb
   if (orbit_flow(c, sol->x, sol->T, sol->W, sd.xT, NULL, NULL, sol->M, NULL, sol->why, sizeof sol->why)) goto done;
   status = 0;
 done:
-  nk_free(nk);
   free(colptr); free(rowind);
   free(u); free(us); free(fs); free(xref); free(sd.w); free(sd.xT); free(sd.fT); free(sd.xW);
   return status;

@@ -37,6 +37,7 @@
 #ifndef GALLOP_ORBIT_SHOOT_H
 #define GALLOP_ORBIT_SHOOT_H
 
+#include "newton_kinsol.h"
 #include "sweep.h"
 
 /* Largest distance of the trivial Floquet multiplier from 1 on a converged
@@ -137,6 +138,15 @@ int orbit_phase_weights(orbit_ctx *c, const double *x, double T, double W, doubl
 /* 1 (the reason in why) if the solution xs is the static equilibrium (its
  * largest translation from it below 1e-3 of the start x0's), else 0. */
 int orbit_is_equilibrium(const orbit_ctx *c, double W, const double *xs, const double *x0, char *why, size_t len);
+
+/* KINSOL on an orbit's Newton problem of size N (pattern colptr, rowind
+ * with nnz entries), c's iteration limit and tolerance, the Jacobian
+ * refreshed every 4 iterations (it costs nd sensitivities); the time spent
+ * outside the flows is booked as linear algebra.  0 converged, 1 not (rep),
+ * -1 KINSOL could not be set up (rep->why). */
+int orbit_newton(orbit_ctx *c, sunindextype N, sunindextype nnz, const sunindextype *colptr,
+                 const sunindextype *rowind, nk_residual_fn G, nk_jacobian_fn J, void *user, double *u,
+                 const double *us, const double *fs, nk_report *rep);
 
 /* The pseudo-arclength variant (the branch's corrector): unknowns
  * u = (x0, T, W) (nd + 2) and the extra equation
