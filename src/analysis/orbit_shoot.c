@@ -487,6 +487,64 @@ int orbit_dense_pattern(int N, sunindextype **colptr, sunindextype **rowind)
   return 0;
 }
 
+int orbit_phase_weights(orbit_ctx *c, const double *x, double T, double W, double *w, char *why, size_t len)
+{
+  const int nd = c->nd;
+  double *xT = malloc((size_t)nd * sizeof *xT), *f = malloc((size_t)nd * sizeof *f);
+  int status = 1;
+  if (!xT || !f) { snprintf(why, len, "orbit: out of memory"); goto done; }
+  if (orbit_flow(c, x, 1e-6 * T, W, xT, NULL, f, NULL, NULL, why, len)) goto done;
+  /* on the translations and velocities only: differential rotations relax
+   * at ~1/b, so off the orbit their rates would dominate f_ref and tilt the
+   * section until it nearly contains the orbit's own flow direction */
+  double nrm = 0.0;
+  for (int k = 0; k < nd; k++) {
+    const int i = c->didx[k];
+    if (i < c->s->nq && !c->s->is_trans[i]) f[k] = 0.0;
+    nrm += pow(f[k] / c->scale[k], 2);
+  }
+  nrm = sqrt(nrm);
+  if (!(nrm > 0.0)) { snprintf(why, len, "orbit: the start is an equilibrium (no flow)"); goto done; }
+  for (int k = 0; k < nd; k++) w[k] = f[k] / (c->scale[k] * c->scale[k] * nrm);
+  status = 0;
+done:
+  free(xT);
+  free(f);
+  return status;
+}
+
+int orbit_is_equilibrium(const orbit_ctx *c, double W, const double *xs, const double *x0, char *why, size_t len)
+{
+  double dev = 0.0, dev0 = 0.0;
+  for (int k = 0; k < c->nd; k++) {
+    const int i = c->didx[k];
+    if (i >= c->s->nq || !c->s->is_trans[i]) continue;
+    dev = fmax(dev, fabs(xs[k] - c->sc->q[i]));
+    dev0 = fmax(dev0, fabs(x0[k] - c->sc->q[i]));
+  }
+  if (!(dev < 1e-3 * dev0)) return 0;
+  snprintf(why, len, "Newton (W = %g m/s) converged to the static equilibrium (largest translation from it %.3g m, "
+           "%.3g m at the start): start nearer the orbit", W, dev, dev0);
+  return 1;
+}
+
+int orbit_newton(orbit_ctx *c, sunindextype N, sunindextype nnz, const sunindextype *colptr,
+                 const sunindextype *rowind, nk_residual_fn G, nk_jacobian_fn J, void *user, double *u,
+                 const double *us, const double *fs, nk_report *rep)
+{
+  memset(rep, 0, sizeof *rep);
+  newton_kinsol *nk = nk_create(N, nnz, colptr, rowind, G, J, user, c->o.max_iters, c->o.ftol, rep->why,
+                                sizeof rep->why);
+  if (!nk) return -1;
+  /* a Jacobian costs nd sensitivities: reuse it over a few iterations */
+  nk_set_max_setup_calls(nk, 4);
+  const double t0 = dyn_clock(), f0 = c->tm.integrate + c->tm.sensitivities + c->tm.directional;
+  const int rc = nk_solve(nk, u, us, fs, rep);
+  c->tm.linalg += dyn_clock() - t0 - (c->tm.integrate + c->tm.sensitivities + c->tm.directional - f0);
+  nk_free(nk);
+  return rc;
+}
+
 int orbit_solve(orbit_ctx *c, double W, const double *x, double T, orbit_solution *sol)
 {
   return orbit_solve_arc(c, W, x, T, NULL, sol);
@@ -511,7 +569,6 @@ int orbit_solve_arc(orbit_ctx *c, double W, const double *x, double T, const orb
   sd.xW = malloc((size_t)nd * sizeof *sd.xW);
   sd.M = sol->M;
   sunindextype *colptr = NULL, *rowind = NULL;
-  newton_kinsol *nk = NULL;
   int status = 1;
   if (!sol->x || (!krylov && !sol->M) || !u || !us || !fs || !xref || !sd.w || !sd.xT || !sd.fT || !sd.xW ||
       (!krylov && orbit_dense_pattern(N, &colptr, &rowind))) {
@@ -521,19 +578,7 @@ int orbit_solve_arc(orbit_ctx *c, double W, const double *x, double T, const orb
   /* the phase condition: through the start, normal to the flow there */
   memcpy(xref, x, (size_t)nd * sizeof *xref);
   sd.xref = xref;
-  if (orbit_flow(c, x, 1e-6 * T, W, sd.xT, NULL, sd.fT, NULL, NULL, sol->why, sizeof sol->why)) goto done;
-  /* on the translations and velocities only: differential rotations relax
-   * at ~1/b, so off the orbit their rates would dominate f_ref and tilt the
-   * section until it nearly contains the orbit's own flow direction */
-  double nrm = 0.0;
-  for (int k = 0; k < nd; k++) {
-    const int i = c->didx[k];
-    if (i < c->s->nq && !c->s->is_trans[i]) sd.fT[k] = 0.0;
-    nrm += pow(sd.fT[k] / c->scale[k], 2);
-  }
-  nrm = sqrt(nrm);
-  if (!(nrm > 0.0)) { snprintf(sol->why, sizeof sol->why, "orbit: the start is an equilibrium (no flow)"); goto done; }
-  for (int k = 0; k < nd; k++) sd.w[k] = sd.fT[k] / (c->scale[k] * c->scale[k] * nrm);
+  if (orbit_phase_weights(c, x, T, W, sd.w, sol->why, sizeof sol->why)) goto done;
   memcpy(u, x, (size_t)nd * sizeof *u);
   u[nd] = T;
   for (int k = 0; k < nd; k++) us[k] = fs[k] = 1.0 / c->scale[k];
@@ -544,22 +589,17 @@ int orbit_solve_arc(orbit_ctx *c, double W, const double *x, double T, const orb
     us[nd + 1] = arc->D[nd + 1];
     fs[nd + 1] = 1.0;
   }
-  char err[256];
   nk_report rep;
-  const double t0 = dyn_clock(), f0 = c->tm.integrate + c->tm.sensitivities + c->tm.directional;
   int rc;
-  if (krylov)   /* matrix-free: J v from one directional sensitivity (orbit_krylov.c) */
+  if (krylov) {  /* matrix-free: J v from one directional sensitivity (orbit_krylov.c) */
+    const double t0 = dyn_clock(), f0 = c->tm.integrate + c->tm.sensitivities + c->tm.directional;
     rc = orbit_krylov_newton(c, W, sd.w, shoot_G, &sd, u, us, fs, &rep, &sol->krylov_iters,
                              &sol->krylov_products);
-  else {
-    nk = nk_create(N, (sunindextype)N * N, colptr, rowind, shoot_G, shoot_J, &sd, c->o.max_iters, c->o.ftol,
-                   err, sizeof err);
-    if (!nk) { snprintf(sol->why, sizeof sol->why, "%s", err); goto done; }
-    /* a Jacobian costs nd sensitivities: reuse it over a few iterations */
-    nk_set_max_setup_calls(nk, 4);
-    rc = nk_solve(nk, u, us, fs, &rep);
+    c->tm.linalg += dyn_clock() - t0 - (c->tm.integrate + c->tm.sensitivities + c->tm.directional - f0);
+  } else {
+    rc = orbit_newton(c, N, (sunindextype)N * N, colptr, rowind, shoot_G, shoot_J, &sd, u, us, fs, &rep);
+    if (rc < 0) { snprintf(sol->why, sizeof sol->why, "%s", rep.why); goto done; }
   }
-  c->tm.linalg += dyn_clock() - t0 - (c->tm.integrate + c->tm.sensitivities + c->tm.directional - f0);
   memcpy(sol->x, u, (size_t)nd * sizeof *u);
   sol->T = u[nd];
   if (arc) sol->W = u[nd + 1];
@@ -571,25 +611,11 @@ int orbit_solve_arc(orbit_ctx *c, double W, const double *x, double T, const orb
     goto done;
   }
   /* the static equilibrium also solves the shooting equations (for any T) */
-  if (!arc) {
-    double dev = 0.0, dev0 = 0.0;
-    for (int k = 0; k < nd; k++) {
-      const int i = c->didx[k];
-      if (i >= c->s->nq || !c->s->is_trans[i]) continue;
-      dev = fmax(dev, fabs(sol->x[k] - c->sc->q[i]));
-      dev0 = fmax(dev0, fabs(x[k] - c->sc->q[i]));
-    }
-    if (dev < 1e-3 * dev0) {
-      snprintf(sol->why, sizeof sol->why, "Newton (W = %g m/s) converged to the static equilibrium (largest "
-               "translation from it %.3g m, %.3g m at the start): start nearer the orbit", W, dev, dev0);
-      goto done;
-    }
-  }
+  if (!arc && orbit_is_equilibrium(c, W, sol->x, x, sol->why, sizeof sol->why)) goto done;
   /* the monodromy at the solution (the Krylov path keeps none: ARPACK) */
   if (!krylov && orbit_flow(c, sol->x, sol->T, sol->W, sd.xT, NULL, NULL, sol->M, NULL, sol->why, sizeof sol->why)) goto done;
   status = 0;
 done:
-  nk_free(nk);
   free(colptr); free(rowind);
   free(u); free(us); free(fs); free(xref); free(sd.w); free(sd.xT); free(sd.fT); free(sd.xW);
   return status;

@@ -37,6 +37,7 @@
 #ifndef GALLOP_ORBIT_SHOOT_H
 #define GALLOP_ORBIT_SHOOT_H
 
+#include "newton_kinsol.h"
 #include "sweep.h"
 
 /* Largest distance of the trivial Floquet multiplier from 1 on a converged
@@ -157,6 +158,25 @@ void orbit_solution_free(orbit_solution *s);
  * receives the orbit and its monodromy.  0 on convergence, 1 otherwise (the
  * last iterate kept, why says what failed). */
 int orbit_solve(orbit_ctx *c, double W, const double *x, double T, orbit_solution *sol);
+
+/* Pieces of the Newton problems shared by single and multiple shooting
+ * (orbit_multishoot.h).  The phase weights w (nd) of the condition
+ * <w, x0 - x_ref> = 0 at the start x (period guess T): f_ref = x'(0) there,
+ * on the translations and velocities only, w = f_ref / (scale^2 |f_ref|_S).
+ * 0, or 1 with the reason in why (no flow: an equilibrium). */
+int orbit_phase_weights(orbit_ctx *c, const double *x, double T, double W, double *w, char *why, size_t len);
+/* 1 (the reason in why) if the solution xs is the static equilibrium (its
+ * largest translation from it below 1e-3 of the start x0's), else 0. */
+int orbit_is_equilibrium(const orbit_ctx *c, double W, const double *xs, const double *x0, char *why, size_t len);
+
+/* KINSOL on an orbit's Newton problem of size N (pattern colptr, rowind
+ * with nnz entries), c's iteration limit and tolerance, the Jacobian
+ * refreshed every 4 iterations (it costs nd sensitivities); the time spent
+ * outside the flows is booked as linear algebra.  0 converged, 1 not (rep),
+ * -1 KINSOL could not be set up (rep->why). */
+int orbit_newton(orbit_ctx *c, sunindextype N, sunindextype nnz, const sunindextype *colptr,
+                 const sunindextype *rowind, nk_residual_fn G, nk_jacobian_fn J, void *user, double *u,
+                 const double *us, const double *fs, nk_report *rep);
 
 /* The pseudo-arclength variant (the branch's corrector): unknowns
  * u = (x0, T, W) (nd + 2) and the extra equation
