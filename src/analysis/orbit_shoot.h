@@ -37,6 +37,7 @@
 #ifndef GALLOP_ORBIT_SHOOT_H
 #define GALLOP_ORBIT_SHOOT_H
 
+#include "newton_kinsol.h"
 #include "sweep.h"
 
 /* Largest distance of the trivial Floquet multiplier from 1 on a converged
@@ -52,14 +53,33 @@ typedef struct {
   double t_max;             /* settling start: time limit, s (3000, as sweep)    */
   int sens_errcon;          /* 1: the sensitivities in IDAS's error test (0: the
                                steps are the state's; see docs/orbits.md)       */
+  int newton;               /* ORBIT_NEWTON_*: the shooting Jacobian (dense: the
+                               branch needs M; `gallop orbit` defaults to auto) */
+  double settle_tol;        /* settling start: the cycle detector's relative
+                               amplitude change (0: the sweep's, 2e-3); Newton
+                               converges the rest (docs/orbits.md section 8)   */
 } orbit_options;
+
+/* The Newton linear solver of orbit_solve (orbit_krylov.h; docs/orbits.md):
+ * dense: M from nd sensitivities per Jacobian, KLU on the bordered matrix;
+ * krylov: GMRES (SUNLinSol_SPGMR) on J v, one directional sensitivity per
+ *   product, no M (the multipliers then come from ARPACK, floquet_arpack.h);
+ * auto: krylov when nd > ORBIT_KRYLOV_ABOVE.  The arclength corrector
+ * (orbit_solve_arc, the branch) is always dense. */
+enum { ORBIT_NEWTON_DENSE, ORBIT_NEWTON_KRYLOV, ORBIT_NEWTON_AUTO };
+#define ORBIT_KRYLOV_ABOVE 1500   /* dense measured faster at 135 and 423 (docs/orbits.md section 8) */
 
 void orbit_options_default(orbit_options *o);
 
 typedef struct {
   double integrate, sensitivities, linalg;   /* s: plain flows, sensitivity flows,
                                                  dense linear algebra (Newton, dgeev) */
-  long flows, sens_flows;
+  double directional;       /* s: flows with a few directional sensitivities
+                               (Krylov products, ARPACK)                         */
+  long flows, sens_flows, dir_flows;
+  double cpu_integrate, cpu_sensitivities, cpu_directional;   /* the same flows'
+                               process CPU time, s (the bench's split on a
+                               loaded machine)                                  */
 } orbit_timing;
 
 typedef struct {
@@ -103,6 +123,13 @@ void orbit_section(const orbit_ctx *c, const double *y, double *x);
 int orbit_flow(orbit_ctx *c, const double *x0, double T, double W, double *xT, double *fT,
                double *f0, double *M, double *xW, char *err, size_t errlen);
 
+/* The same flow with nv directional sensitivities s_j(0) = V e_j (V: nd x nv
+ * column-major, on the differential unknowns; the algebraic parts
+ * consistent): MV (nd x nv) = M V, the products of the monodromy without
+ * forming it.  xT, fT as orbit_flow's (fT may be NULL). */
+int orbit_flow_dirs(orbit_ctx *c, const double *x0, double T, double W, double *xT, double *fT, int nv,
+                    const double *V, double *MV, char *err, size_t errlen);
+
 /* The kinds' sizes of the unknowns (scale) from a sampled stretch of motion
  * around the equilibrium: the largest deviation of each kind over y
  * (nsamp states of n entries), floored at 1e-9 of the largest. */
@@ -115,8 +142,12 @@ int orbit_dense_pattern(int N, sunindextype **colptr, sunindextype **rowind);
 typedef struct {
   double W, T;
   double *x;                /* nd, malloc'd                                     */
-  double *M;                /* nd x nd: the monodromy at the solution            */
+  double *M;                /* nd x nd: the monodromy at the solution (NULL after
+                               a Krylov solve: no dense M)                      */
   int newton_iters;
+  int krylov;               /* 1: solved matrix-free (ORBIT_NEWTON_KRYLOV)       */
+  long krylov_iters;        /* GMRES iterations over the solve (krylov)          */
+  long krylov_products;     /* J v products = directional sensitivity flows      */
   double residual;          /* max scaled |phi - x0|, phase                     */
   char why[512];            /* on failure                                       */
 } orbit_solution;
@@ -127,6 +158,25 @@ void orbit_solution_free(orbit_solution *s);
  * receives the orbit and its monodromy.  0 on convergence, 1 otherwise (the
  * last iterate kept, why says what failed). */
 int orbit_solve(orbit_ctx *c, double W, const double *x, double T, orbit_solution *sol);
+
+/* Pieces of the Newton problems shared by single and multiple shooting
+ * (orbit_multishoot.h).  The phase weights w (nd) of the condition
+ * <w, x0 - x_ref> = 0 at the start x (period guess T): f_ref = x'(0) there,
+ * on the translations and velocities only, w = f_ref / (scale^2 |f_ref|_S).
+ * 0, or 1 with the reason in why (no flow: an equilibrium). */
+int orbit_phase_weights(orbit_ctx *c, const double *x, double T, double W, double *w, char *why, size_t len);
+/* 1 (the reason in why) if the solution xs is the static equilibrium (its
+ * largest translation from it below 1e-3 of the start x0's), else 0. */
+int orbit_is_equilibrium(const orbit_ctx *c, double W, const double *xs, const double *x0, char *why, size_t len);
+
+/* KINSOL on an orbit's Newton problem of size N (pattern colptr, rowind
+ * with nnz entries), c's iteration limit and tolerance, the Jacobian
+ * refreshed every 4 iterations (it costs nd sensitivities); the time spent
+ * outside the flows is booked as linear algebra.  0 converged, 1 not (rep),
+ * -1 KINSOL could not be set up (rep->why). */
+int orbit_newton(orbit_ctx *c, sunindextype N, sunindextype nnz, const sunindextype *colptr,
+                 const sunindextype *rowind, nk_residual_fn G, nk_jacobian_fn J, void *user, double *u,
+                 const double *us, const double *fs, nk_report *rep);
 
 /* The pseudo-arclength variant (the branch's corrector): unknowns
  * u = (x0, T, W) (nd + 2) and the extra equation

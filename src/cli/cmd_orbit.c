@@ -1,8 +1,9 @@
 /*
  * cmd_orbit.c -- `gallop orbit MODEL --wind W [--perturb MODE:AMP]
- * [--period-guess T] [--out FILE] [--multipliers FILE] [options]`: one
- * periodic galloping orbit by shooting with IDAS sensitivities and Newton
- * (orbit_shoot.h), and its Floquet multipliers (floquet.h).
+ * [--period-guess T] [--segments K] [--out FILE] [--multipliers FILE]
+ * [options]`: one periodic galloping orbit by single shooting (or multiple
+ * shooting on K segments, orbit_multishoot.h) with IDAS sensitivities and
+ * Newton (orbit_shoot.h), and its Floquet multipliers (floquet.h).
  *
  *   start  default: the least stable mode integrated with IDA until the
  *          sweep's cycle detector calls the motion periodic; --perturb: the
@@ -28,16 +29,18 @@
 #include <string.h>
 
 #include "analysis/floquet.h"
+#include "analysis/floquet_arpack.h"
 #include "analysis/onset.h"
+#include "analysis/orbit_multishoot.h"
 #include "analysis/orbit_shoot.h"
 #include "cli.h"
 #include "cli_state.h"
 #include "out_run.h"
 
 typedef struct {
-  const char *out, *mult, *perturb, *envelope, *vtk, *from_run, *state_out;
+  const char *out, *mult, *perturb, *envelope, *vtk, *from_run, *state_out, *newton;
   double W, period_guess;
-  int sens_errcon;
+  int sens_errcon, mult_count, segments;
   orbit_options o;
 } orbit_args;
 
@@ -66,8 +69,19 @@ static const cli_option orbit_opts[] = {
   { "--max-iters", "N", CLI_INT, offsetof(orbit_args, o.max_iters), 0, "Newton iterations allowed (>= 1)" },
   { "--samples", "N", CLI_INT, offsetof(orbit_args, o.samples), 0, "samples of the period for the measures (>= 8)" },
   { "--t-max", "T", CLI_DOUBLE, offsetof(orbit_args, o.t_max), CLI_POSITIVE, "time limit of the settling run, s" },
+  { "--segments", "K", CLI_INT, offsetof(orbit_args, segments), 0,
+    "multiple shooting on K segments of T/K (default 1: single shooting), for\n"
+    "orbits single shooting cannot converge (docs/orbits.md)" },
   { "--sens-errcon", NULL, CLI_FLAG, offsetof(orbit_args, sens_errcon), 0,
     "include the sensitivities in IDAS' error test (docs/orbits.md)" },
+  { "--newton", "dense|krylov|auto", CLI_STRING, offsetof(orbit_args, newton), 0,
+    "shooting Jacobian: dense M from nd sensitivities, or matrix-free GMRES with\n"
+    "one sensitivity per product (auto: krylov above 1500 unknowns; docs/orbits.md)" },
+  { "--settle-tol", "R", CLI_DOUBLE, offsetof(orbit_args, o.settle_tol), CLI_POSITIVE,
+    "settling start: stop at this relative change of the cycle amplitude (default\n"
+    "the sweep's 2e-3); Newton converges the rest" },
+  { "--multipliers-count", "K", CLI_INT, offsetof(orbit_args, mult_count), 0,
+    "after a krylov solve: the K largest multipliers by ARPACK (default 6)" },
   CLI_END
 };
 
@@ -76,17 +90,40 @@ static int orbit_parse(int argc, char **argv, orbit_args *a, const char **model)
 {
   memset(a, 0, sizeof *a);
   a->W = a->period_guess = NAN;
+  a->segments = 1;
   orbit_options_default(&a->o);
+  a->o.newton = ORBIT_NEWTON_AUTO;   /* the library's default is dense (sol.M) */
+  a->mult_count = FLOQUET_ARPACK_NEV;
   const int rc = cli_parse(&cli_cmd_orbit, argc, argv, a, model);
   if (rc) return rc;
   if (a->sens_errcon) a->o.sens_errcon = 1;
+  if (a->newton) {
+    static const char *const names[] = { "dense", "krylov", "auto" };
+    int k = 0;
+    while (k < 3 && strcmp(a->newton, names[k])) k++;
+    if (k == 3) {
+      fprintf(stderr, "gallop orbit: --newton must be dense, krylov or auto (got '%s')\n", a->newton);
+      return 2;
+    }
+    a->o.newton = k;   /* ORBIT_NEWTON_DENSE, _KRYLOV, _AUTO */
+  }
+  if (a->mult_count < 1) {
+    fprintf(stderr, "gallop orbit: --multipliers-count must be >= 1\n");
+    return 2;
+  }
   if (!a->from_run && cli_require(&cli_cmd_orbit, "--wind", isnan(a->W) ? NULL : &a->W)) return 2;
   if (a->from_run && a->perturb) {
     fprintf(stderr, "gallop orbit: --from-run and --perturb are two starts: give one\n");
     return 2;
   }
-  if (a->o.max_iters < 1 || a->o.samples < 8) {
-    fprintf(stderr, "gallop orbit: --max-iters must be >= 1 and --samples >= 8\n");
+  if (a->o.max_iters < 1 || a->o.samples < 8 || a->segments < 1) {
+    fprintf(stderr, "gallop orbit: --max-iters and --segments must be >= 1 and --samples >= 8\n");
+    return 2;
+  }
+  /* multiple shooting assembles its sparse block Jacobian: no matrix-free variant */
+  if (a->segments > 1 && a->o.newton == ORBIT_NEWTON_KRYLOV) {
+    fprintf(stderr, "gallop orbit: --segments %d and --newton krylov cannot be combined (multiple shooting is "
+            "dense per segment)\n", a->segments);
     return 2;
   }
   return 0;
@@ -141,7 +178,11 @@ static int cmd_orbit(int argc, char **argv)
     goto done;
   printf("model = %s\n", m->path);
   printf("wind_speed = %.6g m/s\n", a.W);
-  printf("unknowns = %d (differential state on the section) + period\n", c->nd);
+  if (a.segments > 1) {
+    printf("segments = %d\n", a.segments);
+    printf("unknowns = %d (differential state at %d points) + period\n", a.segments * c->nd, a.segments);
+  } else
+    printf("unknowns = %d (differential state on the section) + period\n", c->nd);
   printf("integrator = IDAS, rtol %.3g, atol %.3g, staggered sensitivities%s\n", a.o.rtol, a.o.atol,
          a.o.sens_errcon ? " in the error test" : " (not in the error test)");
   fflush(stdout);
@@ -165,7 +206,16 @@ static int cmd_orbit(int argc, char **argv)
   const double t_start = dyn_clock() - t0;
   if (!isnan(a.period_guess)) T = a.period_guess;
   fflush(stdout);
-  if (orbit_solve(c, a.W, x, T, &sol)) {
+  int failed;
+  if (a.segments > 1) {
+    double *X = malloc((size_t)a.segments * c->nd * sizeof *X);
+    if (!X) goto done;
+    failed = orbit_mshoot_start(c, a.W, a.segments, x, T, X, sol.why, sizeof sol.why) ||
+             orbit_msolve(c, a.W, a.segments, X, T, &sol, NULL);
+    free(X);
+  } else
+    failed = orbit_solve(c, a.W, x, T, &sol);
+  if (failed) {
     fprintf(stderr, "gallop orbit: %s\n", sol.why);
     if (a.state_out && sol.x) cli_state_write_orbit(c, "orbit", a.state_out, a.W, sol.x, sol.T, 0);
     printf("converged = no\n");
@@ -173,12 +223,15 @@ static int cmd_orbit(int argc, char **argv)
     printf("residual = %.3e\n", sol.residual);
     goto done;
   }
-  const double tl = dyn_clock();
-  if (floquet_compute(c->nd, sol.M, &fl, err, sizeof err)) {
+  const double tl = dyn_clock(), t_dir = c->tm.directional;
+  long arpack_products = 0;
+  if (sol.krylov ? floquet_arpack(c, sol.x, sol.T, a.W, a.mult_count < c->nd - 2 ? a.mult_count : c->nd - 2, &fl,
+                                  &arpack_products, err, sizeof err)
+                 : floquet_compute(c->nd, sol.M, &fl, err, sizeof err)) {
     fprintf(stderr, "gallop orbit: %s\n", err);
     goto done;
   }
-  c->tm.linalg += dyn_clock() - tl;
+  c->tm.linalg += dyn_clock() - tl - (sol.krylov ? c->tm.directional - t_dir : 0.0);
   /* The time shift along the orbit is a multiplier at exactly 1: far from
    * it, Newton stopped on something else (a state near the equilibrium,
    * where any T nearly solves the equations), not on a cycle. */
@@ -232,10 +285,18 @@ static int cmd_orbit(int argc, char **argv)
   printf("unstable_multipliers = %d real > 1, %d real < -1, %d complex\n", fl.n_pos, fl.n_neg, fl.n_cpx);
   printf("newton_iterations = %d\n", sol.newton_iters);
   printf("residual = %.3e\n", sol.residual);
+  printf("newton = %s\n", sol.krylov ? "krylov" : "dense");
+  if (sol.krylov) {
+    printf("krylov_iterations = %ld (GMRES, %ld products)\n", sol.krylov_iters, sol.krylov_products);
+    printf("multipliers = %d largest by ARPACK (%ld products)\n", fl.n, arpack_products);
+  }
   printf("time_start = %.3f s\n", t_start);
   printf("time_integration = %.3f s (%ld flows)\n", c->tm.integrate, c->tm.flows);
   printf("time_sensitivities = %.3f s (%ld flows with %d sensitivities)\n", c->tm.sensitivities, c->tm.sens_flows,
          c->nd);
+  if (c->tm.dir_flows)
+    printf("time_directional = %.3f s (%ld flows with one directional sensitivity)\n", c->tm.directional,
+           c->tm.dir_flows);
   printf("time_linear_algebra = %.3f s\n", c->tm.linalg);
   printf("wall_time = %.3f s\n", dyn_clock() - t0);
   status = 0;
@@ -254,9 +315,11 @@ done:
 const cli_command cli_cmd_orbit = {
   "orbit", "MODEL --wind W [options]",
   "one periodic galloping orbit by shooting, and its Floquet multipliers",
-  "Single shooting on the DAE: the differential state on a section and the period,\n"
+  "Single shooting on the DAE: the differential state on a section and the period\n"
+  "(--segments K: multiple shooting, the states at K points and the period),\n"
   "Newton with KINSOL, the monodromy from IDAS forward sensitivities, the Floquet\n"
-  "multipliers by LAPACK dgeev (docs/orbits.md). Summary: period, amplitude_quarter\n"
+  "multipliers by LAPACK dgeev; or matrix-free Newton-Krylov (--newton krylov)\n"
+  "with the largest multipliers by ARPACK (docs/orbits.md). Summary: period, amplitude_quarter\n"
   "(_y, _z), amplitude_mid, max_tension, min_tension, stable, max_multiplier,\n"
   "trivial_multiplier, newton_iterations, residual and the time split.\n",
   orbit_opts, cmd_orbit
