@@ -95,9 +95,12 @@ if [ -n "$S3_WORST_ANGLE" ]; then
   say "worst ice angle of S3: $S3_WORST_ANGLE deg; its onset and restabilization there (NLopt)"
   "$GALLOP" onset models/benchmark/S3_graded24.cfg --set ice.angle="$S3_WORST_ANGLE" --wind-range 0:30 \
     --out "$out/onset_S3_worst_graded24.csv" > "$tmp/onset_S3_worst_at.txt"
-  # the sweep brackets the linear onset: from 2 m/s below it to 5 m/s above
+  # the sweep brackets the galloping window: from 2 m/s below the linear
+  # onset to 2 m/s above the restabilization (or 9 m/s above the onset)
   w0=$(awk '/^onset = [0-9]/ { printf "%d", $3 - 2; exit }' "$tmp/onset_S3_worst_at.txt")
-  S3_WORST_RANGE="$(( w0 < 0 ? 0 : w0 )):$(( w0 + 7 )):0.5"
+  w1=$(awk -v w0="$w0" '/^restabilization = [0-9]/ && !r { r = $3 } END { printf "%d", r ? r + 2.5 : w0 + 11 }' \
+    "$tmp/onset_S3_worst_at.txt")
+  S3_WORST_RANGE="$(( w0 < 0 ? 0 : w0 )):$w1:0.5"
 else
   say "S3 gallops at no ice angle of the map: no sweep at a worst angle"
 fi
