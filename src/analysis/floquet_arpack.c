@@ -11,19 +11,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/arpack.h"
 #include "orbit_krylov.h"
 
-/* ARPACK (Fortran 77): character lengths passed last; LOGICAL as int. */
-extern void dnaupd_(int *ido, const char *bmat, const int *n, const char *which, const int *nev,
-                    const double *tol, double *resid, const int *ncv, double *v, const int *ldv,
-                    int *iparam, int *ipntr, double *workd, double *workl, const int *lworkl,
-                    int *info, size_t lbmat, size_t lwhich);
-extern void dneupd_(const int *rvec, const char *howmny, int *select, double *dr, double *di,
-                    double *z, const int *ldz, const double *sigmar, const double *sigmai,
-                    double *workev, const char *bmat, const int *n, const char *which,
-                    const int *nev, const double *tol, double *resid, const int *ncv, double *v,
-                    const int *ldv, int *iparam, int *ipntr, double *workd, double *workl,
-                    const int *lworkl, int *info, size_t lhowmny, size_t lbmat, size_t lwhich);
 
 int floquet_arpack(orbit_ctx *c, const double *x, double T, double W, int nev, floquet_result *r,
                    long *products, char *err, size_t errlen)

@@ -11,20 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/arpack.h"
 #include "modes.h"
-
-/* ARPACK (Fortran 77): character arguments of fixed length, hidden lengths
- * passed last; LOGICAL as int. */
-extern void dnaupd_(int *ido, const char *bmat, const int *n, const char *which, const int *nev,
-                    const double *tol, double *resid, const int *ncv, double *v, const int *ldv,
-                    int *iparam, int *ipntr, double *workd, double *workl, const int *lworkl,
-                    int *info, size_t lbmat, size_t lwhich);
-extern void dneupd_(const int *rvec, const char *howmny, int *select, double *dr, double *di,
-                    double *z, const int *ldz, const double *sigmar, const double *sigmai,
-                    double *workev, const char *bmat, const int *n, const char *which,
-                    const int *nev, const double *tol, double *resid, const int *ncv, double *v,
-                    const int *ldv, int *iparam, int *ipntr, double *workd, double *workl,
-                    const int *lworkl, int *info, size_t lhowmny, size_t lbmat, size_t lwhich);
 
 /* out = OP x = (A - sigma M)^-1 M x, with M x = -B x on the CSC pattern;
  * 0, or the KLU status on failure. */
