@@ -52,24 +52,7 @@ gallop_model *orbit_test_model(int elements, double ratio, double diameter, cons
 
 double orbit_test_onset(gallop_model *m, double *freq_hz)
 {
-  char err[1024];
-  stability_ctx *c = stability_create(m, err, sizeof err);
-  cr_assert_not_null(c, "%s", err);
-  onset_options o;
-  onset_options_default(&o);
-  o.A = 2.0;
-  o.B = 14.0;
-  o.step = 0.5;
-  o.tol = 1e-5;
-  onset_result res;
-  cr_assert_eq(onset_find(c, &o, &res), 0, "%s", c->err);
-  double W = NAN;
-  for (int k = 0; k < res.ncross; k++)
-    if (res.cross[k].onset) { W = res.cross[k].W; *freq_hz = res.cross[k].freq_hz; break; }
-  onset_result_free(&res);
-  stability_free(c);
-  cr_assert(!isnan(W), "no linear onset in 8..14 m/s");
-  return W;
+  return tu_linear_onset(m, 2.0, 14.0, 1e-5, freq_hz);
 }
 
 gallop_model *orbit_test_den_hartog(const char *table)

@@ -57,23 +57,7 @@ static gallop_model *fast_dh(void)
 
 static double linear_onset(gallop_model *m)
 {
-  char err[1024];
-  stability_ctx *c = stability_create(m, err, sizeof err);
-  cr_assert_not_null(c, "%s", err);
-  onset_options o;
-  onset_options_default(&o);
-  o.A = 8.0;
-  o.B = 14.0;
-  o.step = 0.5;
-  onset_result res;
-  cr_assert_eq(onset_find(c, &o, &res), 0, "%s", c->err);
-  double W = NAN;
-  for (int k = 0; k < res.ncross; k++)
-    if (res.cross[k].onset) { W = res.cross[k].W; break; }
-  onset_result_free(&res);
-  stability_free(c);
-  cr_assert(!isnan(W), "no linear onset in 8..14 m/s");
-  return W;
+  return tu_linear_onset(m, 8.0, 14.0, 0.0, NULL);
 }
 
 Test(sweep, first_galloping_speed_and_square_root_law, .timeout = 120)

@@ -3,6 +3,8 @@
  */
 #include "test_util.h"
 
+#include "analysis/onset.h"
+
 #include <criterion/criterion.h>
 #include <math.h>
 #include <stdio.h>
@@ -121,3 +123,29 @@ int __lsan_is_turned_off(void)
   return strcmp(name, "boxfort-worker") != 0;
 }
 #endif
+
+double tu_linear_onset(gallop_model *m, double A, double B, double tol, double *freq_hz)
+{
+  char err[1024];
+  stability_ctx *c = stability_create(m, err, sizeof err);
+  cr_assert_not_null(c, "%s", err);
+  onset_options o;
+  onset_options_default(&o);
+  o.A = A;
+  o.B = B;
+  o.step = 0.5;
+  if (tol > 0.0) o.tol = tol;
+  onset_result res;
+  cr_assert_eq(onset_find(c, &o, &res), 0, "%s", c->err);
+  double W = NAN;
+  for (int k = 0; k < res.ncross; k++)
+    if (res.cross[k].onset) {
+      W = res.cross[k].W;
+      if (freq_hz) *freq_hz = res.cross[k].freq_hz;
+      break;
+    }
+  onset_result_free(&res);
+  stability_free(c);
+  cr_assert(!isnan(W), "no linear onset in %g..%g m/s", A, B);
+  return W;
+}

@@ -44,5 +44,9 @@ void tu_expect_rayleigh_ratios(const stability_ctx *c, const modes_result *mr);
 
 /* A reproducible pseudo-random number in [-0.5, 0.5). */
 double tu_rand(unsigned long *state);
+/* The first linear onset in [A, B] m/s (gallop onset's sweep at 0.5 m/s,
+ * NLopt to tol, or its default for tol <= 0); its frequency into freq_hz
+ * unless NULL.  Fails the test when there is none. */
+double tu_linear_onset(gallop_model *m, double A, double B, double tol, double *freq_hz);
 
 #endif
