@@ -38,7 +38,7 @@ plot sel("up")."fig4_S1_graded24.csv" u 1:3 w lp pt 7 lc rgb "#1f77b4" t "S1 (e 
      for [b in BRANCHES] br(b, "no") u 1:3 w l lw 2 dt 2 lc rgb "#0b3c68" t (b eq "S1_graded24_hopf" ? "S1 branch: unstable" : ""), \
      br("S3_graded24_worst", "yes") u 1:3 w l lw 3 lc rgb "#8b4513" t "S3 branch at its worst angle: stable", \
      br("S3_graded24_worst", "no") u 1:3 w l lw 2 dt 2 lc rgb "#8b4513" t "S3 branch: unstable", \
-     for [k in "hopf fold torus period-doubling"] special(k) u 1:3 w p pt (k eq "hopf" ? 4 : k eq "fold" ? 8 : k eq "torus" ? 12 : 10) \
+     for [k in "hopf fold branch-point torus period-doubling"] special(k) u 1:3 w p pt (k eq "hopf" ? 4 : k eq "fold" ? 8 : k eq "torus" ? 12 : k eq "branch-point" ? 2 : 10) \
        ps 1.8 lw 2 lc rgb "black" t k
 set title "(b) orbits at l/4 (last two cycles), from the static equilibrium (axes not to scale)"
 set xlabel "y, out of plane (m)"

@@ -261,6 +261,9 @@ Test(orbit, subcritical_branch_turns_at_a_fold, .timeout = 300)
   for (int k = 1; k < l.n; k++) {
     cr_log_info("W = %.5f: A = %.4f m, %s %s", l.W[k], l.A[k], l.stable[k] ? "stable" : "unstable", l.bif[k]);
     if (!strcmp(l.bif[k], "fold") && fold < 0) fold = k;
+    /* the multiplier through +1 is the fold's: W turns there */
+    cr_assert(strcmp(l.bif[k], "branch-point"), "the fold's multiplier crossing read as a branch point at W = %g",
+              l.W[k]);
   }
   cr_assert(fold > 1, "no fold found");
   cr_assert(l.W[1] < Wh, "subcritical: the branch must leave the Hopf point towards lower W");
@@ -269,6 +272,70 @@ Test(orbit, subcritical_branch_turns_at_a_fold, .timeout = 300)
   /* the fold is the smallest W of the branch */
   for (int k = 1; k < l.n; k++) cr_assert(l.W[k] >= l.W[fold] - 1e-3, "W %g below the fold %g", l.W[k], l.W[fold]);
   cr_log_info("Hopf %.5f m/s, fold %.5f m/s at A = %.4f m", Wh, l.W[fold], l.A[fold]);
+  orbit_free(c);
+  model_free(m);
+}
+
+/* The classification of the special points (orbit_branch.h): a real
+ * multiplier through +1 is a fold only where W turns back, else a branch
+ * point; W turning back alone is a fold; n_neg and n_cpx changes win. */
+Test(orbit, special_point_classification)
+{
+  branch_point a, b;
+  memset(&a, 0, sizeof a);
+  b = a;
+  cr_assert_null(branch_classify(&a, &b, 0));
+  cr_assert_str_eq(branch_classify(&a, &b, 1), "fold");
+  b.n_pos = 1;
+  cr_assert_str_eq(branch_classify(&a, &b, 1), "fold");
+  cr_assert_str_eq(branch_classify(&a, &b, 0), "branch-point");
+  cr_assert_str_eq(branch_classify(&b, &a, 0), "branch-point");
+  b = a;
+  b.n_neg = 1;
+  cr_assert_str_eq(branch_classify(&a, &b, 1), "period-doubling");
+  b = a;
+  b.n_cpx = 2;
+  cr_assert_str_eq(branch_classify(&a, &b, 0), "torus");
+}
+
+/* Den Hartog, supercritical, from the orbit at 1.1 W_cr down in W with the
+ * long steps of scripts/fig4_branches.sh: the branch must end at the Hopf
+ * point (a `hopf` row, amplitude below eps / 2, at W_cr within 0.01 m/s),
+ * not step past it onto the same orbits with the opposite phase (W turning
+ * back there: a false `fold`), and see no other special point. */
+Test(orbit, branch_down_ends_at_the_hopf_point, .timeout = 300)
+{
+  gallop_model *m = orbit_test_den_hartog("den_hartog.csv");
+  double f;
+  const double Wcr = orbit_test_onset(m, &f);
+  orbit_options o;
+  orbit_options_default(&o);
+  orbit_ctx *c = orbit_test_ctx(m, &o);
+  const double W0 = 1.1 * Wcr;
+  orbit_solution sol;
+  orbit_measures om;
+  orbit_test_settled(c, W0, &sol, &om);
+  branch_options bo;
+  branch_options_default(&bo);
+  bo.A = 0.5 * Wcr;
+  bo.B = 2.0 * Wcr;
+  bo.step.step = 4.0;
+  bo.ds_max = 32.0;
+  bo.step.max_points = 40;
+  branch_log l;
+  memset(&l, 0, sizeof l);
+  branch_result res;
+  cr_assert_eq(branch_run_from_orbit(c, W0, sol.x, sol.T, -1, &bo, log_point, NULL, &l, &res), 0, "%s",
+               res.message);
+  for (int k = 0; k < l.n; k++) {
+    cr_log_info("W = %.6f: A = %.5f m %s", l.W[k], l.A[k], l.bif[k]);
+    if (k < l.n - 1) cr_assert_str_empty(l.bif[k], "point %d (W = %.5f, A = %.4f m) is a %s", k, l.W[k], l.A[k], l.bif[k]);
+    if (k > 0) cr_assert(l.W[k] < l.W[k - 1], "W rose at point %d (%.6f after %.6f)", k, l.W[k], l.W[k - 1]);
+  }
+  cr_assert_str_eq(l.bif[l.n - 1], "hopf", "the branch ended with '%s' at W = %.5f", l.bif[l.n - 1], l.W[l.n - 1]);
+  cr_assert(l.A[l.n - 1] < 0.5 * bo.eps, "end amplitude %g m", l.A[l.n - 1]);
+  cr_assert(fabs(l.W[l.n - 1] - Wcr) < 0.01, "the branch ended at %.5f m/s, onset %.5f m/s", l.W[l.n - 1], Wcr);
+  orbit_solution_free(&sol);
   orbit_free(c);
   model_free(m);
 }

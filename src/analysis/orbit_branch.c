@@ -24,6 +24,14 @@ void branch_options_default(branch_options *o)
   o->bisections = 4;
 }
 
+const char *branch_classify(const branch_point *a, const branch_point *b, int w_turned)
+{
+  if (a->n_neg != b->n_neg) return "period-doubling";
+  if (a->n_cpx != b->n_cpx) return "torus";
+  if (a->n_pos != b->n_pos) return w_turned ? "fold" : "branch-point";
+  return w_turned ? "fold" : NULL;
+}
+
 typedef struct {
   orbit_ctx *c;
   const branch_options *o;
@@ -168,7 +176,7 @@ static int branch_go(orbit_ctx *c, double W_h, const double *x0, double T0, int 
   double *x = malloc((size_t)nd * sizeof *x), *yeq = malloc((size_t)c->n * sizeof *yeq);
   double *uprev = malloc((size_t)N * sizeof *uprev), *ucur = malloc((size_t)N * sizeof *ucur);
   double *unew = malloc((size_t)N * sizeof *unew), *tau = malloc((size_t)N * sizeof *tau);
-  double *upred = malloc((size_t)N * sizeof *upred);
+  double *upred = malloc((size_t)N * sizeof *upred), *tcur = malloc((size_t)N * sizeof *tcur);
   b.D = malloc((size_t)N * sizeof *b.D);
   orbit_solution sol, bis;
   memset(&sol, 0, sizeof sol);
@@ -176,8 +184,9 @@ static int branch_go(orbit_ctx *c, double W_h, const double *x0, double T0, int 
   floquet_result fl;
   branch_point pcur, pnew, pb;
   char err[512], name[64];
+  int have_t = 0;               /* tcur: the tangent at ucur (orbit_solution.tangent) */
   int status = 1;
-  if (!x || !yeq || !uprev || !ucur || !unew || !tau || !upred || !b.D) {
+  if (!x || !yeq || !uprev || !ucur || !unew || !tau || !upred || !tcur || !b.D) {
     snprintf(res->message, sizeof res->message, "branch: out of memory");
     goto done;
   }
@@ -227,13 +236,20 @@ static int branch_go(orbit_ctx *c, double W_h, const double *x0, double T0, int 
     goto done;
   }
   pack(&sol, nd, ucur);
+  if (sol.tangent) {
+    memcpy(tcur, sol.tangent, (size_t)N * sizeof *tcur);
+    have_t = 1;
+  }
   if (emit(&b, &pcur, res)) { status = 0; goto done; }
 
 steps:;
   double ds = o->step.step;
   const double ds_min = o->step.step * o->step.min_step_fraction;
   for (int k = 0; res->points < o->step.max_points; k++) {
-    secant(&b, uprev, ucur, tau);
+    /* the predictor: the tangent at ucur, or the secant where there is none */
+    if (have_t) memcpy(tau, tcur, (size_t)N * sizeof *tau);
+    else secant(&b, uprev, ucur, tau);
+    const double tw_cur = have_t ? tcur[nd + 1] : NAN;
     orbit_solution_free(&sol);
     if (corrector(&b, ucur, tau, ds, upred, &sol)) {
       ds *= 0.5;
@@ -250,41 +266,64 @@ steps:;
       goto done;
     }
     pack(&sol, nd, unew);
-    /* special points between ucur and unew */
-    const int fold_W = (unew[nd + 1] - ucur[nd + 1]) * (ucur[nd + 1] - uprev[nd + 1]) < 0.0;
-    const char *kind = pnew.n_pos != pcur.n_pos ? "fold" : pnew.n_neg != pcur.n_neg ? "period-doubling"
-                     : pnew.n_cpx != pcur.n_cpx ? "torus" : fold_W ? "fold" : NULL;
+    if (measure(&b, &sol, &pnew, err, sizeof err)) {
+      snprintf(res->message, sizeof res->message, "branch: %s", err);
+      goto done;
+    }
+    /* Most of the amplitude lost in one step: the corrector went past a
+     * Hopf point onto the static equilibrium (which solves the shooting
+     * equations for any T).  A shorter step instead, so that the amplitude
+     * falls through eps / 2 on orbits near the Hopf point. */
+    if (pnew.m.amplitude_quarter < 0.25 * pcur.m.amplitude_quarter) {
+      ds *= 0.5;
+      if (ds < ds_min) {
+        res->failed = 1;
+        snprintf(res->message, sizeof res->message, "branch: at W = %.6g m/s the amplitude falls from %.4g to "
+                 "%.4g m even with the smallest step (the static equilibrium, not an orbit)", sol.W,
+                 pcur.m.amplitude_quarter, pnew.m.amplitude_quarter);
+        goto done;
+      }
+      continue;
+    }
+    /* special points between ucur and unew.  W turned back: the tangents'
+     * W components differ in sign (both oriented along the travel), or,
+     * without a tangent at both (a start from an orbit, a singular
+     * bordered matrix), the secants' W changes do. */
+    const double tw_new = sol.tangent ? sol.tangent[nd + 1] : NAN;
+    const int by_tangent = isfinite(tw_cur) && isfinite(tw_new);
+    const int w_turned = by_tangent ? tw_cur * tw_new < 0.0
+                                    : (unew[nd + 1] - ucur[nd + 1]) * (ucur[nd + 1] - uprev[nd + 1]) < 0.0;
+    const char *kind = branch_classify(&pcur, &pnew, w_turned);
     if (kind) {
-      /* bisection in s on the multiplier counts (for a fold seen only in W:
-       * on the sign of the W change from ucur) */
+      /* bisection in s on the multiplier counts, or, for a fold seen only
+       * in W, on the sign of the tangent's W component (of the W change
+       * from ucur without tangents) */
+      const int counts = pnew.n_pos != pcur.n_pos || pnew.n_neg != pcur.n_neg || pnew.n_cpx != pcur.n_cpx;
       double slo = 0.0, shi = ds;
       int have = 0;
-      branch_point plo = pcur;
       for (int j = 0; j < o->bisections; j++) {
         const double sm = 0.5 * (slo + shi);
         orbit_solution_free(&bis);
         if (corrector(&b, ucur, tau, sm, upred, &bis)) break;
         if (describe(&b, &bis, &pb, &fl, err, sizeof err)) break;
         int same_as_lo;
-        if (pnew.n_pos != pcur.n_pos || pnew.n_neg != pcur.n_neg || pnew.n_cpx != pcur.n_cpx)
-          same_as_lo = pb.n_pos == plo.n_pos && pb.n_neg == plo.n_neg && pb.n_cpx == plo.n_cpx;
+        if (counts)
+          same_as_lo = pb.n_pos == pcur.n_pos && pb.n_neg == pcur.n_neg && pb.n_cpx == pcur.n_cpx;
+        else if (by_tangent && bis.tangent)
+          same_as_lo = bis.tangent[nd + 1] * tw_cur > 0.0;
         else  /* W still moving as from uprev to ucur */
           same_as_lo = (bis.W - ucur[nd + 1]) * (ucur[nd + 1] - uprev[nd + 1]) > 0.0 &&
                        (unew[nd + 1] - bis.W) * (ucur[nd + 1] - uprev[nd + 1]) < 0.0;
         if (same_as_lo) slo = sm;
         else shi = sm;
         have = 1;
-        if (measure(&b, &bis, &pb, err, sizeof err)) { have = 0; break; }
       }
+      if (have && measure(&b, &bis, &pb, err, sizeof err)) have = 0;
       if (have) {
         pb.bifurcation = kind;
         if (emit(&b, &pb, res)) { status = 0; goto done; }
       } else
         pnew.bifurcation = kind;
-    }
-    if (measure(&b, &sol, &pnew, err, sizeof err)) {
-      snprintf(res->message, sizeof res->message, "branch: %s", err);
-      goto done;
     }
     const int out = sol.W < o->A || sol.W > o->B;
     const int back = pnew.m.amplitude_quarter < 0.5 * o->eps && pnew.m.amplitude_quarter < pcur.m.amplitude_quarter;
@@ -299,6 +338,21 @@ steps:;
     const double f = sol.newton_iters > 0 ? (double)o->step.target_iters / sol.newton_iters : 2.0;
     ds *= fmin(2.0, fmax(0.5, f));
     ds = fmin(ds, o->ds_max);
+    /* towards a Hopf point (the amplitude falling): at most half of the
+     * amplitude per step, extrapolated along the last step, so the end test
+     * (below eps / 2) sees the amplitude vanish instead of a long step
+     * passing the Hopf point onto the same orbits with the opposite phase
+     * (W turning back: a false fold) */
+    const double dA = pnew.m.amplitude_quarter - pcur.m.amplitude_quarter;
+    if (dA < 0.0) {
+      double s_last = 0.0;
+      for (int i = 0; i < N; i++) s_last += pow((unew[i] - ucur[i]) * b.D[i], 2);
+      s_last = sqrt(s_last);
+      const double ds_half = 0.5 * pnew.m.amplitude_quarter * s_last / -dA;
+      if (s_last > 0.0 && ds > ds_half) ds = fmax(ds_half, ds_min);
+    }
+    have_t = sol.tangent != NULL;
+    if (have_t) memcpy(tcur, sol.tangent, (size_t)N * sizeof *tcur);
     memcpy(uprev, ucur, (size_t)N * sizeof *ucur);
     memcpy(ucur, unew, (size_t)N * sizeof *ucur);
     pcur = pnew;
@@ -307,7 +361,7 @@ steps:;
 done:
   orbit_solution_free(&sol);
   orbit_solution_free(&bis);
-  free(x); free(yeq); free(uprev); free(ucur); free(unew); free(tau); free(upred); free(b.D);
+  free(x); free(yeq); free(uprev); free(ucur); free(unew); free(tau); free(upred); free(tcur); free(b.D);
   return status;
 }
 

@@ -18,13 +18,22 @@
  * halved on a failed corrector down to step * min_step_fraction.
  * Scales D: each unknown by its kind's size on the first orbit, T by 1 % of
  * the Hopf period, W by 1 % of W_h.
- * Special points between two points, from the multipliers (floquet.h):
- *   fold              W turns back (the secant's W component changes sign),
- *                     or n_pos changes;
+ * Special points between two points, from the multipliers (floquet.h) and
+ * the branch's tangent at each point (orbit_solution.tangent):
+ *   fold              W turns back (the tangent's W component changes sign;
+ *                     the secant's without tangents), with or without a
+ *                     change of n_pos;
+ *   branch-point      n_pos changes while W goes on: a real multiplier
+ *                     through +1 that is not a fold (a pitchfork or
+ *                     transcritical bifurcation of cycles, e.g. breaking the
+ *                     span's symmetry); the branch is followed on, the
+ *                     crossing branch is not;
  *   period-doubling   n_neg changes;
  *   torus             n_cpx changes;
- * located by bisection in the arclength (bisections corrector solves),
- * reported at the last bisected point.
+ * (branch_classify), located by bisection in the arclength (bisections
+ * corrector solves), reported at the last bisected point.
+ * Towards a Hopf point (the amplitude falling) a step is cut to lose at
+ * most half of the amplitude, extrapolated along the last step.
  * End: W outside [A, B], the amplitude back below eps / 2 (another Hopf
  * point), max_points, or a corrector failing at the smallest step.
  */
@@ -53,8 +62,14 @@ typedef struct {
   int stable, n_pos, n_neg, n_cpx;
   double max_multiplier, trivial_distance;
   int newton_iters;
-  const char *bifurcation; /* "", "hopf", "fold", "period-doubling", "torus", "end" */
+  const char *bifurcation; /* "", "hopf", "fold", "branch-point", "period-doubling", "torus", "end" */
 } branch_point;
+
+/* The kind of special point between the consecutive points a and b (NULL:
+ * none), from their multiplier counts and whether W turned back between
+ * them (the rules above; a period doubling or torus change wins over a
+ * fold seen at the same step). */
+const char *branch_classify(const branch_point *a, const branch_point *b, int w_turned);
 
 /* Called at every point (the Hopf point first, amplitude 0); non-zero stops. */
 typedef int (*branch_fn)(void *ctx, const branch_point *p);

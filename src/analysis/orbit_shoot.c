@@ -37,6 +37,7 @@ void orbit_options_default(orbit_options *o)
   o->sens_errcon = 0;
   o->newton = ORBIT_NEWTON_DENSE;   /* sol.M for every caller; gallop orbit: auto */
   o->settle_tol = 0.0;
+  o->jac_tol = 100.0;
 }
 
 orbit_ctx *orbit_create(gallop_model *m, const orbit_options *o, char *err, size_t errlen)
@@ -273,10 +274,12 @@ static void flag_text(int rc, char *buf, size_t len)
 }
 
 /* The flow with nv sensitivities s_j(0) = V e_j (V NULL: the unit vectors,
- * nv = nd), their ends into MV (nd x nv), plus d phi / d W into xW. */
+ * nv = nd), their ends into MV (nd x nv), plus d phi / d W into xW; IDAS's
+ * tolerances are tolf times c's. */
 static int flow_sens(orbit_ctx *c, const double *x0, double T, double W, double *xT, double *fT, double *f0,
-                     int nv, const double *V, double *MV, double *xW, char *err, size_t errlen)
+                     int nv, const double *V, double *MV, double *xW, double tolf, char *err, size_t errlen)
 {
+  const double rtol = tolf * c->o.rtol, atol = tolf * c->o.atol;
   const double w0 = dyn_clock(), cpu0 = (double)clock() / CLOCKS_PER_SEC;
   const int n = c->n, nd = c->nd;
   const int Ns = MV ? nv + (xW ? 1 : 0) : 0;
@@ -304,7 +307,7 @@ static int flow_sens(orbit_ctx *c, const double *x0, double T, double W, double 
   if (!LS || !mem) goto fail;
 #define STEP(call, name) do { what = name; if ((rc = (call)) < 0) goto fail; } while (0)
   STEP(IDAInit(mem, flow_res, 0.0, y, yp), "IDAInit");
-  STEP(IDASStolerances(mem, c->o.rtol, c->o.atol), "IDASStolerances");
+  STEP(IDASStolerances(mem, rtol, atol), "IDASStolerances");
   STEP(IDASetUserData(mem, &fd), "IDASetUserData");
   STEP(IDASetErrHandlerFn(mem, flow_err, &fd), "IDASetErrHandlerFn");
   STEP(IDASetId(mem, id), "IDASetId");
@@ -327,18 +330,18 @@ static int flow_sens(orbit_ctx *c, const double *x0, double T, double W, double 
       /* s_j is y's change per unit of x_j: its absolute tolerance is the
        * state's over the size of x_j's kind; a direction v's, the state's
        * times its largest scaled entry max_k |v_k| / scale_k */
-      atolS[j] = c->o.atol;
+      atolS[j] = atol;
       if (j < nv && !V) {
         N_VGetArrayPointer(yS[j])[c->didx[j]] = 1.0;
-        atolS[j] = c->o.atol / c->scale[j];
+        atolS[j] = atol / c->scale[j];
       } else if (j < nv) {
         double big = 0.0;
         for (int k = 0; k < nd; k++) big = fmax(big, fabs(V[(size_t)j * nd + k]) / c->scale[k]);
-        if (big > 0.0) atolS[j] = c->o.atol * big;
+        if (big > 0.0) atolS[j] = atol * big;
       }
     }
     STEP(IDASensInit(mem, Ns, IDA_STAGGERED, flow_res_sens, yS, ypS), "IDASensInit");
-    STEP(IDASensSStolerances(mem, c->o.rtol, atolS), "IDASensSStolerances");
+    STEP(IDASensSStolerances(mem, rtol, atolS), "IDASensSStolerances");
     STEP(IDASetSensErrCon(mem, c->o.sens_errcon ? SUNTRUE : SUNFALSE), "IDASetSensErrCon");
     what = "consistent sensitivity start";
     rc = 0;
@@ -405,13 +408,13 @@ fail:
 int orbit_flow(orbit_ctx *c, const double *x0, double T, double W, double *xT, double *fT,
                double *f0, double *M, double *xW, char *err, size_t errlen)
 {
-  return flow_sens(c, x0, T, W, xT, fT, f0, c->nd, NULL, M, xW, err, errlen);
+  return flow_sens(c, x0, T, W, xT, fT, f0, c->nd, NULL, M, xW, 1.0, err, errlen);
 }
 
 int orbit_flow_dirs(orbit_ctx *c, const double *x0, double T, double W, double *xT, double *fT, int nv,
                     const double *V, double *MV, char *err, size_t errlen)
 {
-  return flow_sens(c, x0, T, W, xT, fT, NULL, nv, V, MV, NULL, err, errlen);
+  return flow_sens(c, x0, T, W, xT, fT, NULL, nv, V, MV, NULL, 1.0, err, errlen);
 }
 
 /* ---- Newton on (x0, T) or (x0, T, W) --------------------------------------- */
@@ -453,8 +456,10 @@ static int shoot_J(const double *u, double *J, void *user)
   shoot_data *sd = user;
   orbit_ctx *c = sd->c;
   const int nd = c->nd, N = nd + (sd->arc ? 2 : 1);
-  if (orbit_flow(c, u, u[nd], shoot_W(sd, u), sd->xT, sd->fT, NULL, sd->M, sd->arc ? sd->xW : NULL, sd->err,
-                 sizeof sd->err))
+  /* at jac_tol times the tolerances: the Jacobian's error only slows Newton
+   * (the residual's flows and the monodromy at the solution keep them) */
+  if (flow_sens(c, u, u[nd], shoot_W(sd, u), sd->xT, sd->fT, NULL, nd, NULL, sd->M, sd->arc ? sd->xW : NULL,
+                c->o.jac_tol, sd->err, sizeof sd->err))
     return 1;
   memset(J, 0, (size_t)N * N * sizeof *J);
   for (int j = 0; j < nd; j++) {
@@ -473,7 +478,8 @@ void orbit_solution_free(orbit_solution *s)
 {
   free(s->x);
   free(s->M);
-  s->x = s->M = NULL;
+  free(s->tangent);
+  s->x = s->M = s->tangent = NULL;
 }
 
 int orbit_dense_pattern(int N, sunindextype **colptr, sunindextype **rowind)
@@ -545,6 +551,42 @@ int orbit_newton(orbit_ctx *c, sunindextype N, sunindextype nnz, const sunindext
   return rc;
 }
 
+/* The branch's tangent at an arclength solution (orbit_solve_arc): the
+ * bordered system of orbit_shoot.h by LAPACK dgesv (dense, N = nd + 2: a
+ * few per point against nd sensitivities).  sol->tangent stays NULL if the
+ * matrix is singular. */
+static void arc_tangent(const orbit_ctx *c, const orbit_arclength *arc, const double *w, const double *fT,
+                        const double *xW, orbit_solution *sol)
+{
+  const int nd = c->nd, N = nd + 2, one = 1;
+  double *A = calloc((size_t)N * N, sizeof *A), *t = calloc((size_t)N, sizeof *t);
+  int *ipiv = malloc((size_t)N * sizeof *ipiv), info = 0;
+  if (!A || !t || !ipiv) goto done;
+  for (int j = 0; j < nd; j++) {
+    for (int i = 0; i < nd; i++) A[(size_t)j * N + i] = sol->M[(size_t)j * nd + i] - (i == j);
+    A[(size_t)j * N + nd] = w[j];
+  }
+  for (int i = 0; i < nd; i++) {
+    A[(size_t)nd * N + i] = fT[i];
+    A[(size_t)(nd + 1) * N + i] = xW[i];
+  }
+  for (int j = 0; j < N; j++) A[(size_t)j * N + nd + 1] = arc->tau[j] * arc->D[j];
+  t[nd + 1] = 1.0;
+  dgesv_(&N, &one, A, &N, ipiv, t, &N, &info);
+  double nrm = 0.0;
+  for (int k = 0; k < N; k++) {
+    t[k] *= arc->D[k];
+    nrm += t[k] * t[k];
+  }
+  nrm = sqrt(nrm);
+  if (info != 0 || !(nrm > 0.0) || !isfinite(nrm)) goto done;
+  for (int k = 0; k < N; k++) t[k] /= nrm;
+  sol->tangent = t;
+  t = NULL;
+done:
+  free(A); free(t); free(ipiv);
+}
+
 int orbit_solve(orbit_ctx *c, double W, const double *x, double T, orbit_solution *sol)
 {
   return orbit_solve_arc(c, W, x, T, NULL, sol);
@@ -613,7 +655,10 @@ int orbit_solve_arc(orbit_ctx *c, double W, const double *x, double T, const orb
   /* the static equilibrium also solves the shooting equations (for any T) */
   if (!arc && orbit_is_equilibrium(c, W, sol->x, x, sol->why, sizeof sol->why)) goto done;
   /* the monodromy at the solution (the Krylov path keeps none: ARPACK) */
-  if (!krylov && orbit_flow(c, sol->x, sol->T, sol->W, sd.xT, NULL, NULL, sol->M, NULL, sol->why, sizeof sol->why)) goto done;
+  if (!krylov && orbit_flow(c, sol->x, sol->T, sol->W, sd.xT, sd.fT, NULL, sol->M, arc ? sd.xW : NULL, sol->why,
+                            sizeof sol->why))
+    goto done;
+  if (arc) arc_tangent(c, arc, sd.w, sd.fT, sd.xW, sol);
   status = 0;
 done:
   free(colptr); free(rowind);

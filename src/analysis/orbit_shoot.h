@@ -58,6 +58,10 @@ typedef struct {
   double settle_tol;        /* settling start: the cycle detector's relative
                                amplitude change (0: the sweep's, 2e-3); Newton
                                converges the rest (docs/orbits.md section 8)   */
+  double jac_tol;           /* the Newton Jacobian's flows (dense M, single
+                               shooting) at jac_tol times rtol and atol (100; 1:
+                               the state's); the residual's flows and the
+                               monodromy at the solution keep rtol, atol      */
 } orbit_options;
 
 /* The Newton linear solver of orbit_solve (orbit_krylov.h; docs/orbits.md):
@@ -144,6 +148,11 @@ typedef struct {
   double *x;                /* nd, malloc'd                                     */
   double *M;                /* nd x nd: the monodromy at the solution (NULL after
                                a Krylov solve: no dense M)                      */
+  double *tangent;          /* nd + 2, arclength solutions only (else NULL): the
+                               branch's unit tangent there in the scaled
+                               variables D u, oriented along the arclength tau
+                               (tau . tangent > 0); NULL where the bordered
+                               matrix is singular (a branch point)             */
   int newton_iters;
   int krylov;               /* 1: solved matrix-free (ORBIT_NEWTON_KRYLOV)       */
   long krylov_iters;        /* GMRES iterations over the solve (krylov)          */
@@ -183,7 +192,13 @@ int orbit_newton(orbit_ctx *c, sunindextype N, sunindextype nnz, const sunindext
  *   sum_k tau_k D_k (u_k - upred_k) = 0,
  * tau a unit tangent in the scaled variables D u.  (x, T, W) is the start;
  * sol->W the W found.  The equilibrium test of orbit_solve is left out (the
- * constraint keeps the corrector off the equilibrium). */
+ * constraint keeps the corrector off the equilibrium).  At the solution,
+ * with M, x'(T) and d phi / d W from one flow, sol->tangent solves
+ *   [ M - I  x'(T)  d phi/dW ]       [ 0 ]
+ *   [  w^T     0       0     ] t  =  [ 0 ]     (t then scaled by D, normed)
+ *   [    (tau D)^T           ]       [ 1 ]
+ * (w the phase weights): its W component changes sign at a fold of
+ * cycles, not at a branch point (orbit_branch.h). */
 typedef struct {
   const double *tau, *D, *upred;   /* nd + 2 each */
 } orbit_arclength;

@@ -15,7 +15,8 @@
  *   --orbits FILE  point,wind_speed,t,y_quarter,z_quarter: the l/4 orbit of
  *          every point.
  *   stdout `name = value unit` lines: each special point (hopf, fold,
- *          period-doubling, torus, end) with W and amplitude, `points`.
+ *          branch-point, period-doubling, torus, end) with W and amplitude,
+ *          `points`.
  *   stderr one progress line per point when stderr is a terminal.
  */
 #include <math.h>
@@ -62,6 +63,9 @@ static const cli_option branch_opts[] = {
     "bisections locating each special point (>= 0)" },
   { "--rtol", "R", CLI_DOUBLE, offsetof(branch_args, o.rtol), CLI_POSITIVE, "IDAS relative tolerance" },
   { "--atol", "A", CLI_DOUBLE, offsetof(branch_args, o.atol), CLI_POSITIVE, "IDAS absolute tolerance" },
+  { "--jac-tol", "F", CLI_DOUBLE, offsetof(branch_args, o.jac_tol), CLI_POSITIVE,
+    "the Newton Jacobian's sensitivity flows at F times rtol and atol (default\n"
+    "100; 1: the full tolerances; docs/orbits.md)" },
   { "--ftol", "F", CLI_DOUBLE, offsetof(branch_args, o.ftol), CLI_POSITIVE, "Newton tolerance" },
   CLI_END
 };
@@ -237,8 +241,9 @@ const cli_command cli_cmd_branch = {
   "the branch of periodic orbits in W from a Hopf point, with its special points",
   "Pseudo-arclength continuation of the shooting equations in (x0, T, W) from a Hopf\n"
   "point of `gallop onset`, with the Floquet multipliers at every point; folds,\n"
-  "period doublings and torus points are located by bisection (docs/orbits.md).\n"
-  "Summary: each special point (hopf, fold, period-doubling, torus, end) with W and\n"
+  "branch points, period doublings and torus points are located by bisection\n"
+  "(docs/orbits.md).\n"
+  "Summary: each special point (hopf, fold, branch-point, period-doubling, torus, end) with W and\n"
   "amplitude, points, max_amplitude_quarter.\n",
   branch_opts, cmd_branch
 };

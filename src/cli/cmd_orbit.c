@@ -65,6 +65,9 @@ static const cli_option orbit_opts[] = {
   { "--vtk", "DIR", CLI_STRING, offsetof(orbit_args, vtk), CLI_OUTDIR, "ParaView series DIR/orbit.pvd, one frame per sample" },
   { "--rtol", "R", CLI_DOUBLE, offsetof(orbit_args, o.rtol), CLI_POSITIVE, "IDAS relative tolerance" },
   { "--atol", "A", CLI_DOUBLE, offsetof(orbit_args, o.atol), CLI_POSITIVE, "IDAS absolute tolerance" },
+  { "--jac-tol", "F", CLI_DOUBLE, offsetof(orbit_args, o.jac_tol), CLI_POSITIVE,
+    "the Newton Jacobian's sensitivity flows at F times rtol and atol (default\n"
+    "100; 1: the full tolerances; docs/orbits.md)" },
   { "--ftol", "F", CLI_DOUBLE, offsetof(orbit_args, o.ftol), CLI_POSITIVE, "Newton tolerance on the shooting residual" },
   { "--max-iters", "N", CLI_INT, offsetof(orbit_args, o.max_iters), 0, "Newton iterations allowed (>= 1)" },
   { "--samples", "N", CLI_INT, offsetof(orbit_args, o.samples), 0, "samples of the period for the measures (>= 8)" },

@@ -38,7 +38,7 @@ static const char *const orbit_names[] = { "converged", "period", "amplitude_qua
                                            "amplitude_quarter_z", "amplitude_mid", "max_tension", "min_tension",
                                            "stable", "max_multiplier", "trivial_multiplier", "newton_iterations" };
 static const char *const branch_names[] = { "hopf", "fold", "period-doubling", "torus", "points",
-                                            "max_amplitude_quarter" };
+                                            "max_amplitude_quarter", "branch-point" };
 static const char *const check_names[] = { "cable_length", "horizontal_tension", "sag", "sag_ratio", "total_mass" };
 static const struct { const char *name; const char *const *names; int n; } analyses[] = {
 #define A(x, t) { x, t, (int)(sizeof t / sizeof t[0]) }
