@@ -521,17 +521,20 @@ typedef struct {
   const char *label, *bench, *model;
   int n_el, newton;
   double settle_tol, rtol, atol, ftol;   /* 0: the defaults */
+  double jac_tol;                        /* 0: the default (100) */
 } orbit_case;
 
-#define ORBIT_CASES 5
+#define ORBIT_CASES 6
 static const orbit_case orbit_cases[ORBIT_CASES] = {
-  { "S1, `gallop orbit` defaults (dense)", "orbit_S1_10ms", "S1.cfg", 16, ORBIT_NEWTON_DENSE, 0, 0, 0, 0 },
-  { "S1, --newton krylov (ARPACK multipliers)", "orbit_S1_10ms_krylov", "S1.cfg", 16, ORBIT_NEWTON_KRYLOV, 0, 0, 0, 0 },
-  { "S1, dense, --settle-tol 2e-2", "orbit_S1_10ms_settle", "S1.cfg", 16, ORBIT_NEWTON_DENSE, 2e-2, 0, 0, 0 },
+  { "S1, `gallop orbit` defaults (dense)", "orbit_S1_10ms", "S1.cfg", 16, ORBIT_NEWTON_DENSE, 0, 0, 0, 0, 0 },
+  { "S1, --newton krylov (ARPACK multipliers)", "orbit_S1_10ms_krylov", "S1.cfg", 16, ORBIT_NEWTON_KRYLOV, 0, 0, 0, 0, 0 },
+  { "S1, dense, --settle-tol 2e-2", "orbit_S1_10ms_settle", "S1.cfg", 16, ORBIT_NEWTON_DENSE, 2e-2, 0, 0, 0, 0 },
   { "S1, dense, --settle-tol 2e-2 --rtol 1e-7 --atol 1e-9 --ftol 1e-5", "orbit_S1_10ms_fast", "S1.cfg", 16,
-    ORBIT_NEWTON_DENSE, 2e-2, 1e-7, 1e-9, 1e-5 },
+    ORBIT_NEWTON_DENSE, 2e-2, 1e-7, 1e-9, 1e-5, 0 },
   { "S1_graded24, dense, --settle-tol 2e-2", "orbit_S1g24_10ms_settle", "S1_graded24.cfg", 24, ORBIT_NEWTON_DENSE,
-    2e-2, 0, 0, 0 },
+    2e-2, 0, 0, 0, 0 },
+  /* the defaults before --jac-tol: the Newton Jacobian's flow at rtol, atol */
+  { "S1, dense, --jac-tol 1", "orbit_S1_10ms_jactol1", "S1.cfg", 16, ORBIT_NEWTON_DENSE, 0, 0, 0, 0, 1.0 },
 };
 
 typedef struct {
@@ -557,6 +560,7 @@ static void bench_orbit_case(const char *root, const orbit_case *oc, orbit_row *
   if (oc->settle_tol > 0) o.settle_tol = oc->settle_tol;
   if (oc->rtol > 0) { o.rtol = oc->rtol; o.atol = oc->atol; }
   if (oc->ftol > 0) o.ftol = oc->ftol;
+  if (oc->jac_tol > 0) o.jac_tol = oc->jac_tol;
   const double W = 10.0, t0 = now(), c0 = cpu_now();
   orbit_ctx *c = orbit_create(m, &o, err, sizeof err);
   double *x = c ? malloc((size_t)c->nd * sizeof *x) : NULL;

@@ -151,14 +151,14 @@ wait "$job2"
   done
 } > "$out/fig4_comparison.csv"
 say "Figure 4 sweeps took $(( $(date +%s) - sweep_start )) s"
-# The branches cost about 25 s of CPU per point on the recommended mesh, an
-# hour or more for the three: only on request (PAPER_BRANCHES=1 make paper);
-# fig4.gp draws them when their files are there.
-if [ "${PAPER_BRANCHES:-0}" = 1 ]; then
-  say "Figure 4: the galloping branches on the recommended mesh (scripts/fig4_branches.sh, slow)"
+# The branches of periodic orbits (issue 11), the answers of Figure 4 on
+# the recommended mesh; PAPER_BRANCHES=0 skips them (fig4.gp draws them
+# when their files are there).
+if [ "${PAPER_BRANCHES:-1}" = 1 ]; then
+  say "Figure 4: the galloping branches on the recommended mesh (scripts/fig4_branches.sh)"
   GALLOP="$GALLOP" scripts/fig4_branches.sh "$out"
 else
-  say "Figure 4: branches skipped (PAPER_BRANCHES=1 computes them, docs/results.md)"
+  say "Figure 4: branches skipped (PAPER_BRANCHES=0; docs/results.md)"
 fi
 say "drawing the figures (gnuplot)"
 for gp in fig2 fig3 fig_growth fig4; do

@@ -32,6 +32,20 @@ const char *branch_classify(const branch_point *a, const branch_point *b, int w_
   return w_turned ? "fold" : NULL;
 }
 
+/* Whether a point (W, A) that lost most of the amplitude of the point
+ * (Wc, Ac) is the end of the branch at its Hopf point: W within a quarter
+ * of the distance from Wc to the Hopf speed that A^2 linear in W through
+ * (Wp, Ap) and (Wc, Ac) gives (the square-root law near a Hopf point).
+ * Without that estimate (no point before Wc), only an orbit of at least
+ * eps / 10 is. */
+static int near_hopf_end(double Wp, double Ap, double Wc, double Ac, double W, double eps, double A)
+{
+  const double d2 = Ap * Ap - Ac * Ac;
+  if (!isfinite(Wp) || !isfinite(Ap) || !(d2 > 0.0)) return A >= 0.1 * eps;
+  const double Wh = Wc - Ac * Ac * (Wp - Wc) / d2;
+  return fabs(W - Wh) <= 0.25 * fabs(Wc - Wh);
+}
+
 typedef struct {
   orbit_ctx *c;
   const branch_options *o;
@@ -244,6 +258,8 @@ static int branch_go(orbit_ctx *c, double W_h, const double *x0, double T0, int 
 
 steps:;
   double ds = o->step.step;
+  /* the point before ucur (the Hopf point: amplitude 0; NaN: unknown) */
+  double W_prev = x0 ? NAN : W_h, A_prev = x0 ? NAN : 0.0;
   const double ds_min = o->step.step * o->step.min_step_fraction;
   for (int k = 0; res->points < o->step.max_points; k++) {
     /* the predictor: the tangent at ucur, or the secant where there is none */
@@ -270,11 +286,14 @@ steps:;
       snprintf(res->message, sizeof res->message, "branch: %s", err);
       goto done;
     }
-    /* Most of the amplitude lost in one step: the corrector went past a
-     * Hopf point onto the static equilibrium (which solves the shooting
-     * equations for any T).  A shorter step instead, so that the amplitude
-     * falls through eps / 2 on orbits near the Hopf point. */
-    if (pnew.m.amplitude_quarter < 0.25 * pcur.m.amplitude_quarter) {
+    /* Most of the amplitude lost in one step, away from where the last two
+     * points put the Hopf point (A^2 linear in W there): the corrector went
+     * past the Hopf point onto the static equilibrium (which solves the
+     * shooting equations for any T).  A shorter step instead, so that the
+     * amplitude falls through eps / 2 on orbits near the Hopf point. */
+    if (pnew.m.amplitude_quarter < 0.25 * pcur.m.amplitude_quarter &&
+        !near_hopf_end(W_prev, A_prev, ucur[nd + 1], pcur.m.amplitude_quarter, sol.W, o->eps,
+                       pnew.m.amplitude_quarter)) {
       ds *= 0.5;
       if (ds < ds_min) {
         res->failed = 1;
@@ -353,8 +372,10 @@ steps:;
     }
     have_t = sol.tangent != NULL;
     if (have_t) memcpy(tcur, sol.tangent, (size_t)N * sizeof *tcur);
+    W_prev = ucur[nd + 1];
     memcpy(uprev, ucur, (size_t)N * sizeof *ucur);
     memcpy(ucur, unew, (size_t)N * sizeof *ucur);
+    A_prev = pcur.m.amplitude_quarter;
     pcur = pnew;
   }
   status = 0;

@@ -210,6 +210,8 @@ static int cmd_branch(int argc, char **argv)
   else printf("hopf_start = %.6f m/s (%s)\n", Wh, a.from);
   printf("unknowns = %d (section state) + period + wind speed\n", c->nd);
   printf("integrator = IDAS, rtol %.3g, atol %.3g; Newton ftol %.3g\n", a.o.rtol, a.o.atol, a.o.ftol);
+  printf("jac_tol = %g (the Newton Jacobian's flow at %g rtol, %g atol)\n", a.o.jac_tol, a.o.jac_tol * a.o.rtol,
+         a.o.jac_tol * a.o.atol);
   fflush(stdout);
   branch_result res;
   const int rc = x0 ? branch_run_from_orbit(c, Wh, x0, T0, a.direction && !strcmp(a.direction, "down") ? -1 : +1, &a.b,

@@ -31,6 +31,7 @@
 #include "analysis/floquet.h"
 #include "analysis/floquet_arpack.h"
 #include "analysis/onset.h"
+#include "analysis/orbit_krylov.h"
 #include "analysis/orbit_multishoot.h"
 #include "analysis/orbit_shoot.h"
 #include "cli.h"
@@ -188,6 +189,9 @@ static int cmd_orbit(int argc, char **argv)
     printf("unknowns = %d (differential state on the section) + period\n", c->nd);
   printf("integrator = IDAS, rtol %.3g, atol %.3g, staggered sensitivities%s\n", a.o.rtol, a.o.atol,
          a.o.sens_errcon ? " in the error test" : " (not in the error test)");
+  if (a.segments <= 1 && !orbit_newton_is_krylov(c))
+    printf("jac_tol = %g (the Newton Jacobian's flow at %g rtol, %g atol)\n", a.o.jac_tol, a.o.jac_tol * a.o.rtol,
+           a.o.jac_tol * a.o.atol);
   fflush(stdout);
   if (a.from_run)
     printf("start = %s\n", from);
