@@ -33,13 +33,14 @@ const char *branch_classify(const branch_point *a, const branch_point *b, int w_
 }
 
 /* Whether a point (W, A) that lost most of the amplitude of the point
- * (Wc, Ac) is the end of the branch at its Hopf point: W within a quarter
- * of the distance from Wc to the Hopf speed that A^2 linear in W through
- * (Wp, Ap) and (Wc, Ac) gives (the square-root law near a Hopf point).
- * Without that estimate (no point before Wc), only an orbit of at least
- * eps / 10 is. */
+ * (Wc, Ac) is the end of the branch at its Hopf point: Ac already within
+ * 4 eps of it, and W within a quarter of the distance from Wc to the Hopf
+ * speed that A^2 linear in W through (Wp, Ap) and (Wc, Ac) gives (the
+ * square-root law near a Hopf point).  Without that estimate (no point
+ * before Wc), only an orbit of at least eps / 10 is. */
 static int near_hopf_end(double Wp, double Ap, double Wc, double Ac, double W, double eps, double A)
 {
+  if (Ac > 4.0 * eps) return 0;
   const double d2 = Ap * Ap - Ac * Ac;
   if (!isfinite(Wp) || !isfinite(Ap) || !(d2 > 0.0)) return A >= 0.1 * eps;
   const double Wh = Wc - Ac * Ac * (Wp - Wc) / d2;
