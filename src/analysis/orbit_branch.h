@@ -12,7 +12,9 @@
  * u_h + eps (Re phi, 0, 0): its l/4 amplitude is about eps, and the
  * corrector finds its W (above W_h for a supercritical, below for a
  * subcritical Hopf point) -- no Lyapunov coefficient needed.
- * Steps.  Secant predictor u_k + ds tau_k, tau_k = (u_k - u_{k-1}) / |.|_D;
+ * Steps.  Tangent predictor u_k + ds tau_k, tau_k the tangent at u_k
+ * (orbit_solution.tangent; the secant (u_k - u_{k-1}) / |.|_D where a point
+ * has none: the starts from an orbit, a singular bordered matrix);
  * the step control of the static continuation (continuation.h's
  * vocabulary): ds scaled by target_iters / iterations within [1/2, 2],
  * halved on a failed corrector down to step * min_step_fraction.
