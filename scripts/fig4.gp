@@ -23,7 +23,7 @@ set yrange [0:*]
 sel(d) = "< awk -F, 'NR > 1 && $2 == \"".d."\"' "
 # A branch's stable (s = "yes") or unstable ("no") rows, a blank line (a break
 # of the curve) for the others; the special rows belong to both sides.
-BRANCHES = "S1_graded24_hopf S1_graded24_large_down S1_graded24_large_up"
+BRANCHES = "S1_graded24_hopf S1_graded24_large_down S1_graded24_large_up S1_graded24_near_onset"
 br(b, s) = "< awk -F, 'FNR > 1 { if ($9 == \"".s."\" || $11 != \"\") print; else print \"\" }' fig4_branch_".b.".csv 2>/dev/null"
 special(k) = "< awk -F, 'FNR > 1 && $11 == \"".k."\"' fig4_branch_*.csv 2>/dev/null"
 plot sel("up")."fig4_S1_graded24.csv" u 1:3 w lp pt 7 lc rgb "#1f77b4" t "S1 (e = 0) up", \

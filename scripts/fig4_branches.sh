@@ -8,12 +8,15 @@
 #           (needs `gallop branch --from-orbit`; skipped, with a message, by a
 #           gallop without it)
 #   s3      S3 at its worst ice angle on this mesh, from its onset Hopf point
+#   near    S1 from its onset Hopf point to 5.12 m/s with short steps
+#           (--max-step 4): the stretch near onset where a real multiplier
+#           leaves the unit circle between two branch points
 # Writes $out/fig4_branch_<case>.csv (the `gallop branch` columns), the
 # summary beside it (.txt, with the time split) and the CPU seconds of every
 # run in $out/fig4_branches_time.csv (part,cpu_s,wall_s).
 # Called by scripts/paper.sh with its output directory; alone:
 #   scripts/fig4_branches.sh DIR [PART...]
-# (default: all three parts, as two jobs: hopf then s3, and large)
+# (default: all four parts, as two jobs: hopf then s3, and large then near)
 # Expensive: each point is a shooting Newton with a 207-column dense
 # monodromy (24 elements); every run is niced.
 set -euo pipefail
@@ -25,7 +28,7 @@ shift || true
 if [ $# -eq 0 ]; then   # all parts, in two jobs for 2 cores
   [ -f "$out/fig4_branches_time.csv" ] || echo "part,cpu_s,wall_s" > "$out/fig4_branches_time.csv"
   "$0" "$out" hopf s3 & j1=$!
-  "$0" "$out" large & j2=$!
+  "$0" "$out" large near & j2=$!
   wait $j1; wait $j2
   exit 0
 fi
@@ -86,7 +89,10 @@ for part in $parts; do
     s3)
       timed S3_graded24_worst "$GALLOP" branch "$S3" --set ice.angle="$S3_WORST_ANGLE_G24" --wind-range 0:25 \
         "${BRANCH_OPTS[@]}" --out "$out/fig4_branch_S3_graded24_worst.csv" > "$out/fig4_branch_S3_graded24_worst.txt" || true ;;
-    *) echo "fig4_branches.sh: unknown part '$part' (hopf, large, s3)" >&2; exit 2 ;;
+    near)
+      timed S1_graded24_near_onset "$GALLOP" branch "$S1" --wind-range 0:5.12 --step 1 --max-step 4 --bisections 3 \
+        --max-points 40 --out "$out/fig4_branch_S1_graded24_near_onset.csv" > "$out/fig4_branch_S1_graded24_near_onset.txt" || true ;;
+    *) echo "fig4_branches.sh: unknown part '$part' (hopf, large, s3, near)" >&2; exit 2 ;;
   esac
 done
 rm -rf "$tmp"
