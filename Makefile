@@ -137,7 +137,7 @@ demo: deps
 	$(GALLOP) check models/benchmark/benchmark.cfg
 	$(GALLOP) static models/benchmark/benchmark.cfg --nodes $(OUT)/demo/benchmark_selfweight_nodes.csv
 	$(GALLOP) onset models/benchmark/S1.cfg --out $(OUT)/demo/onset_S1.csv
-	@echo "demo done (CSV in $(OUT)/demo): the full study is 'make paper' (about 45 min of CPU, see docs/results.md)"
+	@echo "demo done (CSV in $(OUT)/demo): the full study is 'make paper' (about 110 min of CPU with the branches, see docs/results.md)"
 
 $(BENCHBIN): bench/bench.c $(BUILD)/libgallop.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS)
