@@ -192,12 +192,9 @@ static int log_point(void *ctx, const branch_point *p)
  * (fitted exponent 0.5 +- 0.02), and the period of the critical mode. */
 Test(orbit, den_hartog_branch_from_the_hopf_point, .timeout = 240)
 {
-  gallop_model *m = orbit_test_den_hartog("den_hartog.csv");
-  double f;
-  const double Wcr = orbit_test_onset(m, &f);
-  orbit_options o;
-  orbit_options_default(&o);
-  orbit_ctx *c = orbit_test_ctx(m, &o);
+  gallop_model *m;
+  double Wcr, f;
+  orbit_ctx *c = orbit_test_den_hartog_ctx("den_hartog.csv", &m, &Wcr, &f);
   branch_options bo;
   branch_options_default(&bo);
   bo.A = 8.0;
@@ -240,12 +237,9 @@ Test(orbit, den_hartog_branch_from_the_hopf_point, .timeout = 240)
  * passes +1, and is stable beyond it. */
 Test(orbit, subcritical_branch_turns_at_a_fold, .timeout = 300)
 {
-  gallop_model *m = orbit_test_den_hartog("subcritical.csv");
-  double f;
-  const double Wh = orbit_test_onset(m, &f);
-  orbit_options o;
-  orbit_options_default(&o);
-  orbit_ctx *c = orbit_test_ctx(m, &o);
+  gallop_model *m;
+  double Wh, f;
+  orbit_ctx *c = orbit_test_den_hartog_ctx("subcritical.csv", &m, &Wh, &f);
   branch_options bo;
   branch_options_default(&bo);
   bo.A = 2.0;
@@ -272,6 +266,69 @@ Test(orbit, subcritical_branch_turns_at_a_fold, .timeout = 300)
   /* the fold is the smallest W of the branch */
   for (int k = 1; k < l.n; k++) cr_assert(l.W[k] >= l.W[fold] - 1e-3, "W %g below the fold %g", l.W[k], l.W[fold]);
   cr_log_info("Hopf %.5f m/s, fold %.5f m/s at A = %.4f m", Wh, l.W[fold], l.A[fold]);
+  orbit_free(c);
+  model_free(m);
+}
+
+/* The branch's tangent (orbit_solution.tangent: the bordered system at the
+ * solution, orbit_shoot.h) against central differences of the branch
+ * itself: the arclength correctors at +-h along the tangent from a
+ * converged point u1 give D (u(+h) - u(-h)) / 2h, the derivative of the
+ * branch in its pseudo-arclength, which is the unit tangent up to O(h)
+ * (the two correctors' phase sections differ by O(h)).  Scaled, relative
+ * to the unit tangent. */
+Test(orbit, branch_tangent_against_central_differences, .timeout = 240)
+{
+  gallop_model *m;
+  double Wcr, f;
+  orbit_ctx *c = orbit_test_den_hartog_ctx("den_hartog.csv", &m, &Wcr, &f);
+  orbit_solution s0, s1, sp, sm;
+  orbit_measures om;
+  orbit_test_settled(c, 1.1 * Wcr, &s0, &om);
+  const int nd = c->nd, N = nd + 2;
+  double *D = malloc((size_t)N * sizeof *D), *tau = calloc((size_t)N, sizeof *tau);
+  double *u0 = malloc((size_t)N * sizeof *u0), *up = malloc((size_t)N * sizeof *up);
+  double *um = malloc((size_t)N * sizeof *um);
+  cr_assert(D && tau && u0 && up && um);
+  for (int k = 0; k < nd; k++) {
+    D[k] = 1.0 / c->scale[k];
+    u0[k] = s0.x[k];
+  }
+  D[nd] = 1.0 / (0.01 * s0.T);
+  D[nd + 1] = 1.0 / (0.01 * s0.W);
+  u0[nd] = s0.T;
+  u0[nd + 1] = s0.W;
+  /* the point u1: the orbit at 1.1 W_cr again, W held by the constraint */
+  tau[nd + 1] = 1.0;
+  const orbit_arclength a1 = { tau, D, u0 };
+  cr_assert_eq(orbit_solve_arc(c, s0.W, s0.x, s0.T, &a1, &s1), 0, "%s", s1.why);
+  cr_assert_not_null(s1.tangent, "no tangent at the converged point");
+  const double *t = s1.tangent;
+  const double h = 0.02;
+  double err = 0.0;
+  for (int side = 0; side < 2; side++) {
+    const double sg = side ? -1.0 : 1.0;
+    double *u = side ? um : up;
+    for (int k = 0; k < nd; k++) u[k] = s1.x[k] + sg * h * t[k] / D[k];
+    u[nd] = s1.T + sg * h * t[nd] / D[nd];
+    u[nd + 1] = s1.W + sg * h * t[nd + 1] / D[nd + 1];
+    const orbit_arclength a = { t, D, u };
+    orbit_solution *so = side ? &sm : &sp;
+    cr_assert_eq(orbit_solve_arc(c, u[nd + 1], u, u[nd], &a, so), 0, "%s", so->why);
+    for (int k = 0; k < nd; k++) u[k] = so->x[k];
+    u[nd] = so->T;
+    u[nd + 1] = so->W;
+  }
+  int kmax = 0;
+  for (int k = 0; k < N; k++) {
+    const double d = fabs(D[k] * (up[k] - um[k]) / (2.0 * h) - t[k]);
+    if (d > err) { err = d; kmax = k; }
+  }
+  cr_log_info("tangent at W = %.6f: t_W = %.6f, t_T = %.6f; central difference h = %g: largest error %.3g "
+              "(component %d of %d)", s1.W, t[nd + 1], t[nd], h, err, kmax, N);
+  cr_assert(err < 1e-5, "tangent against central differences of the branch: %g at component %d", err, kmax);
+  orbit_solution_free(&s0); orbit_solution_free(&s1); orbit_solution_free(&sp); orbit_solution_free(&sm);
+  free(D); free(tau); free(u0); free(up); free(um);
   orbit_free(c);
   model_free(m);
 }
@@ -305,12 +362,9 @@ Test(orbit, special_point_classification)
  * back there: a false `fold`), and see no other special point. */
 Test(orbit, branch_down_ends_at_the_hopf_point, .timeout = 300)
 {
-  gallop_model *m = orbit_test_den_hartog("den_hartog.csv");
-  double f;
-  const double Wcr = orbit_test_onset(m, &f);
-  orbit_options o;
-  orbit_options_default(&o);
-  orbit_ctx *c = orbit_test_ctx(m, &o);
+  gallop_model *m;
+  double Wcr, f;
+  orbit_ctx *c = orbit_test_den_hartog_ctx("den_hartog.csv", &m, &Wcr, &f);
   const double W0 = 1.1 * Wcr;
   orbit_solution sol;
   orbit_measures om;

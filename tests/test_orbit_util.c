@@ -92,3 +92,12 @@ double orbit_test_summary(const char *path, const char *key)
   cr_assert(!isnan(v), "no '%s' in %s", key, path);
   return v;
 }
+
+orbit_ctx *orbit_test_den_hartog_ctx(const char *table, gallop_model **m, double *Wcr, double *freq_hz)
+{
+  *m = orbit_test_den_hartog(table);
+  *Wcr = orbit_test_onset(*m, freq_hz);
+  orbit_options o;
+  orbit_options_default(&o);
+  return orbit_test_ctx(*m, &o);
+}

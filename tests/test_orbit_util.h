@@ -24,6 +24,11 @@ gallop_model *orbit_test_den_hartog(const char *table);
 /* orbit_create, asserted. */
 orbit_ctx *orbit_test_ctx(gallop_model *m, const orbit_options *o);
 
+/* The fast variant with table, its linear onset *Wcr and the mode's
+ * frequency *freq_hz, and an orbit context at the default options (the
+ * model in *m, freed by the caller after the context). */
+orbit_ctx *orbit_test_den_hartog_ctx(const char *table, gallop_model **m, double *Wcr, double *freq_hz);
+
 /* The orbit at W from the settling start (IDA until the sweep's cycle
  * detector calls it periodic), Newton, and its measures; asserted. */
 void orbit_test_settled(orbit_ctx *c, double W, orbit_solution *sol, orbit_measures *om);

@@ -451,26 +451,36 @@ static int shoot_G(const double *u, double *f, void *user)
   return 0;
 }
 
+/* The bordered shooting Jacobian J (N x N column-major, N = nd + 1, or
+ * nd + 2 with arc): [M - I, x'(T) (, dphi/dW); w^T, 0 (, 0) (; (tau D)^T)].
+ * Newton's matrix and, at a solution, the branch's tangent system. */
+static void shoot_jacobian(int nd, const double *M, const double *w, const double *fT, const double *xW,
+                           const orbit_arclength *arc, double *J)
+{
+  const int N = nd + (arc ? 2 : 1);
+  memset(J, 0, (size_t)N * N * sizeof *J);
+  for (int j = 0; j < nd; j++) {
+    for (int i = 0; i < nd; i++) J[(size_t)j * N + i] = M[(size_t)j * nd + i] - (i == j);
+    J[(size_t)j * N + nd] = w[j];
+  }
+  for (int i = 0; i < nd; i++) J[(size_t)nd * N + i] = fT[i];
+  if (arc) {
+    for (int i = 0; i < nd; i++) J[(size_t)(nd + 1) * N + i] = xW[i];
+    for (int j = 0; j < N; j++) J[(size_t)j * N + nd + 1] = arc->tau[j] * arc->D[j];
+  }
+}
+
 static int shoot_J(const double *u, double *J, void *user)
 {
   shoot_data *sd = user;
   orbit_ctx *c = sd->c;
-  const int nd = c->nd, N = nd + (sd->arc ? 2 : 1);
+  const int nd = c->nd;
   /* at jac_tol times the tolerances: the Jacobian's error only slows Newton
    * (the residual's flows and the monodromy at the solution keep them) */
   if (flow_sens(c, u, u[nd], shoot_W(sd, u), sd->xT, sd->fT, NULL, nd, NULL, sd->M, sd->arc ? sd->xW : NULL,
                 c->o.jac_tol, sd->err, sizeof sd->err))
     return 1;
-  memset(J, 0, (size_t)N * N * sizeof *J);
-  for (int j = 0; j < nd; j++) {
-    for (int i = 0; i < nd; i++) J[(size_t)j * N + i] = sd->M[(size_t)j * nd + i] - (i == j);
-    J[(size_t)j * N + nd] = sd->w[j];
-  }
-  for (int i = 0; i < nd; i++) J[(size_t)nd * N + i] = sd->fT[i];
-  if (sd->arc) {
-    for (int i = 0; i < nd; i++) J[(size_t)(nd + 1) * N + i] = sd->xW[i];
-    for (int j = 0; j < nd + 2; j++) J[(size_t)j * N + nd + 1] = sd->arc->tau[j] * sd->arc->D[j];
-  }
+  shoot_jacobian(nd, sd->M, sd->w, sd->fT, sd->xW, sd->arc, J);
   return 0;
 }
 
@@ -552,25 +562,17 @@ int orbit_newton(orbit_ctx *c, sunindextype N, sunindextype nnz, const sunindext
 }
 
 /* The branch's tangent at an arclength solution (orbit_solve_arc): the
- * bordered system of orbit_shoot.h by LAPACK dgesv (dense, N = nd + 2: a
- * few per point against nd sensitivities).  sol->tangent stays NULL if the
- * matrix is singular. */
+ * bordered system of orbit_shoot.h (shoot_jacobian at the solution) by
+ * LAPACK dgesv (dense, N = nd + 2: a few per point against nd
+ * sensitivities).  sol->tangent stays NULL if the matrix is singular. */
 static void arc_tangent(const orbit_ctx *c, const orbit_arclength *arc, const double *w, const double *fT,
                         const double *xW, orbit_solution *sol)
 {
   const int nd = c->nd, N = nd + 2, one = 1;
-  double *A = calloc((size_t)N * N, sizeof *A), *t = calloc((size_t)N, sizeof *t);
+  double *A = malloc((size_t)N * N * sizeof *A), *t = calloc((size_t)N, sizeof *t);
   int *ipiv = malloc((size_t)N * sizeof *ipiv), info = 0;
   if (!A || !t || !ipiv) goto done;
-  for (int j = 0; j < nd; j++) {
-    for (int i = 0; i < nd; i++) A[(size_t)j * N + i] = sol->M[(size_t)j * nd + i] - (i == j);
-    A[(size_t)j * N + nd] = w[j];
-  }
-  for (int i = 0; i < nd; i++) {
-    A[(size_t)nd * N + i] = fT[i];
-    A[(size_t)(nd + 1) * N + i] = xW[i];
-  }
-  for (int j = 0; j < N; j++) A[(size_t)j * N + nd + 1] = arc->tau[j] * arc->D[j];
+  shoot_jacobian(nd, sol->M, w, fT, xW, arc, A);
   t[nd + 1] = 1.0;
   dgesv_(&N, &one, A, &N, ipiv, t, &N, &info);
   double nrm = 0.0;
