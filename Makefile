@@ -13,7 +13,10 @@
 #                reliability checks (docs/reliability.md; .ci/run runs them)
 
 CC       ?= gcc
-CFLAGS   ?= -O2 -g
+# -O3 -fno-math-errno: the 600 s run of the five-span section 20 % faster
+# than -O2 (sqrt inline, the element loops vectorized), to the same bits
+# (docs/performance.md, 6c).
+CFLAGS   ?= -O3 -g -fno-math-errno
 CFLAGS   += -std=c11 -Wall -Wextra -D_DEFAULT_SOURCE -I/usr/include/suitesparse -Isrc
 
 # SUNDIALS: Debian's packages by default; SUNDIALS_DIR=/path (a prefix with

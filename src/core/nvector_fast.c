@@ -152,12 +152,17 @@ static void compare(realtype c, N_Vector x, N_Vector z)
 /* z = sum_k c_k X_k; z may be X[0]. */
 static int linear_combination(int nv, realtype *c, N_Vector *X, N_Vector z)
 {
+  /* One pass per vector, so that each pass is a plain vector loop (the
+   * integrators' predictors sum up to six).  Every z_i is still summed over
+   * k = 0, 1, ... in that order, as the library does; only X[0] may be z,
+   * and it is read in the first pass only. */
   const sunindextype n = LEN(z);
   realtype *zd = DAT(z);
-  for (sunindextype i = 0; i < n; i++) {
-    realtype s = 0.0;
-    for (int k = 0; k < nv; k++) s += c[k] * DAT(X[k])[i];
-    zd[i] = s;
+  const realtype *x0 = DAT(X[0]);
+  for (sunindextype i = 0; i < n; i++) zd[i] = c[0] * x0[i];
+  for (int k = 1; k < nv; k++) {
+    const realtype ck = c[k], *xk = DAT(X[k]);
+    for (sunindextype i = 0; i < n; i++) zd[i] += ck * xk[i];
   }
   return 0;
 }

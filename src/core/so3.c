@@ -18,11 +18,17 @@ void so3_skew(const double w[3], double S[9])
 /* A = I + a [w]x + b [w]x^2, the form shared by exp, T and T^-1. */
 static void so3_series(const double w[3], double a, double b, double A[9])
 {
-  double S[9], S2[9];
-  so3_skew(w, S);
-  mat3_mul(S, S, S2);
-  for (int i = 0; i < 9; i++) A[i] = a * S[i] + b * S2[i];
-  A[0] += 1.0; A[4] += 1.0; A[8] += 1.0;
+  /* [w]x^2 = w w^T - |w|^2 I written out (a 3x3 product costs 27 multiplications);
+   * each entry is summed in the order the product would sum it, so the
+   * result is the same to the bit. */
+  const double x = w[0], y = w[1], z = w[2];
+  const double xy = b * (x * y), xz = b * (x * z), yz = b * (y * z);
+  A[0] = 1.0 + b * (-(z * z) - y * y);
+  A[4] = 1.0 + b * (-(z * z) - x * x);
+  A[8] = 1.0 + b * (-(y * y) - x * x);
+  A[1] = -a * z + xy;  A[3] = a * z + xy;
+  A[2] = a * y + xz;   A[6] = -a * y + xz;
+  A[5] = -a * x + yz;  A[7] = a * x + yz;
 }
 
 void so3_exp(const double theta[3], double R[9])

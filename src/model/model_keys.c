@@ -132,7 +132,7 @@ int mk_number(mk_ctx *c, const config_setting_t *g, const char *gpath,
   mk_keypath(key, sizeof key, gpath, name);
   const config_setting_t *s = config_setting_get_member(g, name);
   if (!s) return required ? mk_error(c, g, key, "missing (a number is required)") : 0;
-  double v;
+  double v = 0.0;   /* set unless mk_as_number fails; -O3 cannot see that */
   if (mk_as_number(c, s, key, &v) < 0) return -1;
   if (sign == MK_POSITIVE && !(v > 0.0))
     return mk_error(c, s, key, "must be positive (got %g)", v);
