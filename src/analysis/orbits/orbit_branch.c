@@ -122,10 +122,10 @@ static int describe(branch_run_ctx *b, const orbit_solution *sol, branch_point *
  *  - Moving towards the unit circle: at most half the arclength to where
  *    its modulus, linear in s, reaches 1 (not below ds_near), so that a
  *    crossing is approached in shorter steps and bisected.
- *  - Outside the circle within mult_near of it: at most ds_near, so that a
- *    narrow interval where it is outside (S1 between its two branch points
- *    near onset, docs/orbits.md section 4) is walked, not stepped over or
- *    left along the crossing branch.
+ *  - Outside the circle within mult_near of it, just crossed out or moving
+ *    back: at most ds_near, so that a narrow interval where it is outside
+ *    (S1 between its two branch points near onset, docs/orbits.md section
+ *    4) is walked, not stepped over or left along the crossing branch.
  * Left out: the amplitude's own multiplier near a Hopf point (A below
  * 5 eps), whose distance from 1 goes as A^2 (the amplitude guard of
  * step_control cuts the steps into a Hopf point; away from one it needs
@@ -150,7 +150,11 @@ static double multiplier_cap(const branch_run_ctx *b, double ds_last, double An,
     if (dp * dn > 0.0 && An > 0.0 && Ac > 0.0 && Ac < 5.0 * o->eps && An < 5.0 * o->eps &&
         fabs(log(fabs(dn / dp)) - 2.0 * log(An / Ac)) < 0.25)
       continue;
-    if (dn > 0.0 && dn < o->mult_near) cap = fmin(cap, o->ds_near);
+    /* near and outside: only just out, or on its way back; one that moves
+     * away from the circle (a torus crossing's pair beyond it) leaves the
+     * steps free, or they would crawl at ds_near for as long as it stays
+     * within mult_near (the three-span section past its torus point) */
+    if (dn > 0.0 && dn < o->mult_near && (dp <= 0.0 || dn < dp)) cap = fmin(cap, o->ds_near);
     if (dp * dn <= 0.0 || fabs(dn) >= fabs(dp)) continue;   /* crossed, or moving away */
     const double s_cross = ds_last * fabs(dn) / (fabs(dp) - fabs(dn));
     cap = fmin(cap, fmax(o->ds_near, 0.5 * s_cross));

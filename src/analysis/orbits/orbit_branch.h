@@ -24,7 +24,8 @@
  * at most ds_max,
  * at most half the predicted arclength to a multiplier's crossing of the
  * unit circle while one moves towards it (not below ds_near), at most
- * ds_near while one is outside within mult_near of it (the amplitude's
+ * ds_near while one is outside within mult_near of it, just crossed out
+ * or moving back (the amplitude's
  * multiplier near a Hopf point, |mu| - 1 ~ A^2, left out), halved on a failed corrector down to step *
  * min_step_fraction.
  * Scales D, set again at every accepted point from its measured period
