@@ -115,8 +115,8 @@ static int describe(branch_run_ctx *b, const orbit_solution *sol, branch_point *
 }
 
 /*
- * The step cap from the multipliers of the point just accepted (b->fl) and
- * those of the point before (b->flc), ds_last the step between them, An and
+ * The step cap from the multipliers of the point just accepted (fn) and
+ * those of the point before (fp), ds_last the step between them, An and
  * Ac their amplitudes: each non-trivial multiplier matched with the nearest
  * one before.
  *  - Moving towards the unit circle: at most half the arclength to where
@@ -131,10 +131,9 @@ static int describe(branch_run_ctx *b, const orbit_solution *sol, branch_point *
  * step_control cuts the steps into a Hopf point; away from one it needs
  * none).
  */
-static double multiplier_cap(const branch_run_ctx *b, double ds_last, double An, double Ac)
+double branch_multiplier_cap(const floquet_result *fn, const floquet_result *fp, const branch_options *o,
+                             double ds_last, double An, double Ac)
 {
-  const floquet_result *fn = &b->fl, *fp = &b->flc;
-  const branch_options *o = b->o;
   double cap = INFINITY;
   for (int i = 0; i < fn->n; i++) {
     if (i == fn->trivial) continue;
@@ -409,13 +408,14 @@ static int locate_special(branch_run_ctx *b, const char *kind, int by_tangent, d
  * iterations (dense) or a predictor residual of target_residual
  * (Newton-Picard), within a factor
  * 2, at most ds_max and the multipliers' cap
- * (multiplier_cap); towards a Hopf point at most half of the amplitude,
+ * (branch_multiplier_cap); towards a Hopf point at most half of the amplitude,
  * extrapolated along the last step. */
 static void step_control(branch_run_ctx *b)
 {
   const branch_options *o = b->o;
   const int it = b->sol.newton_iters;
-  const double cap = multiplier_cap(b, b->ds, b->pnew.m.amplitude_quarter, b->pcur.m.amplitude_quarter);
+  const double cap = branch_multiplier_cap(&b->fl, &b->flc, o, b->ds, b->pnew.m.amplitude_quarter,
+                                           b->pcur.m.amplitude_quarter);
   /* Newton-Picard: its iterations contract at the Picard part's rate
    * whatever the step, and they are plain flows, so the step is keyed on
    * the predictor's residual (about ds^2 for the tangent predictor), aimed

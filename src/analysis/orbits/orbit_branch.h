@@ -124,4 +124,11 @@ int branch_run(orbit_ctx *c, double W_h, const branch_options *o, branch_fn fn, 
 int branch_run_from_orbit(orbit_ctx *c, double W, const double *x, double T, int direction,
                           const branch_options *o, branch_fn fn, branch_row_fn row, void *ctx, branch_result *res);
 
+/* The multipliers' cap on the next step (the step control above): fn those
+ * of the point just accepted, fp those of the point before, ds_last the
+ * step between them, An and Ac their amplitudes.  INFINITY when no
+ * multiplier asks for a shorter step.  Exposed for the tests. */
+double branch_multiplier_cap(const floquet_result *fn, const floquet_result *fp, const branch_options *o,
+                             double ds_last, double An, double Ac);
+
 #endif
