@@ -154,33 +154,33 @@ Test(dynamics, tinv_derivative_matches_finite_differences)
   }
 }
 
-Test(dynamics, rotary_ode_jacobian_matches_finite_differences)
+/* df/dz of the rotary-inertia ODE against central differences at a random
+ * state near the equilibrium sm->q at W, Rayleigh damping a M + b K0. */
+static void check_ode_jacobian(solved_model *sm, double W, int nr_expected)
 {
-  solved_model sm;
-  tu_solve("models/benchmark/benchmark.cfg", 0.0, &sm);
-  gallop_system *s = sm.s;
-  install_damping(s, sm.q, 0.02, 3e-3);
+  gallop_system *s = sm->s;
+  install_damping(s, sm->q, 0.02, 3e-3);
   char err[256];
   gallop_ode *o = ode_rotary_create(s, 2e-3, err, sizeof err);
   cr_assert_not_null(o, "%s", err);
-  cr_assert_eq(o->nr, 45);
+  cr_assert_eq(o->nr, nr_expected);
   const int n = o->n, nq = s->nq;
   const double L = system_length_scale(s);
   double *z = malloc((size_t)n * sizeof *z);
   unsigned long seed = 5;
   for (int i = 0; i < n; i++) {
     const int trans = i < nq ? s->is_trans[i] : i < nq + o->nt;
-    z[i] = (i < nq ? sm.q[i] : 0.0) + (i < nq ? (trans ? 0.01 * L : 0.6) : (trans ? 1.0 : 0.5)) * tu_rand(&seed);
+    z[i] = (i < nq ? sm->q[i] : 0.0) + (i < nq ? (trans ? 0.01 * L : 0.6) : (trans ? 1.0 : 0.5)) * tu_rand(&seed);
   }
   double *J = malloc((size_t)o->nnz * sizeof *J), *fd = malloc((size_t)n * n * sizeof *fd);
   double *fp = malloc((size_t)n * sizeof *fp), *fm = malloc((size_t)n * sizeof *fm);
-  cr_assert_eq(ode_rotary_jacobian(o, z, 0.0, NULL, J), 0);
+  cr_assert_eq(ode_rotary_jacobian(o, z, W, NULL, J), 0);
   for (int j = 0; j < n; j++) {
     /* velocity columns: a larger step, the forces are ~EA * strain, and v
      * enters through damping terms much smaller than that (roundoff) */
     const double h = (j < nq && s->is_trans[j]) ? 1e-6 * L : j < nq ? 1e-6 : 1e-4, z0 = z[j];
-    z[j] = z0 + h; cr_assert_eq(ode_rotary_rhs(o, z, 0.0, fp), 0);
-    z[j] = z0 - h; cr_assert_eq(ode_rotary_rhs(o, z, 0.0, fm), 0);
+    z[j] = z0 + h; cr_assert_eq(ode_rotary_rhs(o, z, W, fp), 0);
+    z[j] = z0 - h; cr_assert_eq(ode_rotary_rhs(o, z, W, fm), 0);
     z[j] = z0;
     for (int i = 0; i < n; i++) fd[(size_t)j * n + i] = (fp[i] - fm[i]) / (2 * h);
   }
@@ -198,6 +198,30 @@ Test(dynamics, rotary_ode_jacobian_matches_finite_differences)
   }
   free(z); free(J); free(fd); free(fp); free(fm);
   ode_rotary_free(o);
+}
+
+Test(dynamics, rotary_ode_jacobian_matches_finite_differences)
+{
+  solved_model sm;
+  tu_solve("models/benchmark/benchmark.cfg", 0.0, &sm);
+  check_ode_jacobian(&sm, 0.0, 45);
+  tu_free(&sm);
+}
+
+/* The three-span section on 6 elements a span with its two suspension
+ * towers flexible: the strings' consistent masses couple the tower nodes'
+ * translations to the conductor's (the pairs of ode_rotary.h), in wind. */
+static const char *const flexible_three[] = {
+  "line.elements", "6", "line.grading.end_length", "20",
+  "line.supports[1].kx", "1e6", "line.supports[1].ky", "1.5e6", "line.supports[1].kz", "2e7",
+  "line.supports[2].kx", "1e6", "line.supports[2].ky", "1.5e6", "line.supports[2].kz", "2e7" };
+
+Test(dynamics, rotary_ode_jacobian_with_string_masses_matches_finite_differences)
+{
+  solved_model sm;
+  tu_solve_model(tu_read_variant("models/sections/three_span.cfg", 8, flexible_three), 10.0, &sm);
+  cr_assert_gt(sm.s->nmpair, 0, "the variant should couple string ends");
+  check_ode_jacobian(&sm, 10.0, (sm.s->nq - sm.s->nt));
   tu_free(&sm);
 }
 
@@ -500,6 +524,57 @@ Test(dynamics, still_air_energy_with_rotary_inertia_cvode, .timeout = 300)
   cr_expect_lt(emax / E0, ENERGY_DRIFT_BOUND, "energy drift %.3e over 20 periods", emax / E0);
   history_free(&hs);
   dyn_problem_free(&p);
+  tu_free(&sm);
+}
+
+/* The ODE's accelerations against the DAE's mass matrix on the three-span
+ * section with flexible towers (the pairs of ode_rotary.h: the strings'
+ * consistent masses between tower and conductor): at a random state z =
+ * [q, v, omega] in wind, v' = f_v(z) and theta' = f_theta(z) put into the
+ * DAE residual (y = [q, v], y' = [theta', v']) must zero its translational
+ * force rows, F_t(q, qd) + M v' = 0, with M the DAE's (lumped masses plus
+ * the pairs' couplings).  A pair's inverse mass wrong, or left out, leaves
+ * rows of the size of the forces. */
+Test(dynamics, rotary_ode_accelerations_match_the_dae_mass_with_string_masses)
+{
+  solved_model sm;
+  tu_solve_model(tu_read_variant("models/sections/three_span.cfg", 8, flexible_three), 10.0, &sm);
+  gallop_system *s = sm.s;
+  cr_assert_gt(s->nmpair, 0);
+  char err[256];
+  gallop_ode *o = ode_rotary_create(s, 2e-3, err, sizeof err);
+  cr_assert_not_null(o, "%s", err);
+  gallop_dae *d = dae_create(s);
+  cr_assert_not_null(d);
+  const int nq = s->nq, nt = s->nt, n = o->n;
+  const double L = system_length_scale(s);
+  double *z = malloc((size_t)n * sizeof *z), *f = malloc((size_t)n * sizeof *f);
+  double *y = malloc((size_t)d->n * sizeof *y), *yp = malloc((size_t)d->n * sizeof *yp);
+  double *r = malloc((size_t)d->n * sizeof *r);
+  unsigned long seed = 11;
+  for (int i = 0; i < n; i++) {
+    const int trans = i < nq ? s->is_trans[i] : i < nq + nt;
+    z[i] = (i < nq ? sm.q[i] : 0.0) + (i < nq ? (trans ? 0.01 * L : 0.3) : (trans ? 1.0 : 0.5)) * tu_rand(&seed);
+  }
+  cr_assert_eq(ode_rotary_rhs(o, z, 10.0, f), 0);
+  memcpy(y, z, (size_t)(nq + nt) * sizeof *y);
+  for (int i = 0; i < nq; i++) yp[i] = s->is_trans[i] ? z[nq + (o->zrow[i] - nq)] : f[i];
+  for (int k = 0; k < nt; k++) yp[nq + k] = f[nq + k];
+  cr_assert_eq(dae_residual(d, y, yp, 10.0, r), 0);
+  double worst = 0.0, fscale = 0.0;
+  int wi = -1;
+  for (int i = 0; i < nq; i++) {
+    if (!s->is_trans[i]) continue;
+    fscale = fmax(fscale, fabs(o->mass[o->zrow[i] - nq] * f[o->zrow[i]]));
+    if (fabs(r[i]) > worst) { worst = fabs(r[i]); wi = i; }
+  }
+  cr_log_info("ODE accelerations in the DAE: largest translational residual %.3e N (row %d) of "
+              "inertia forces up to %.3e N", worst, wi, fscale);
+  cr_expect_gt(fscale, 1.0, "the state should carry inertia forces");
+  cr_expect_lt(worst, 1e-9 * fscale, "translational residual %.3e N in row %d", worst, wi);
+  free(z); free(f); free(y); free(yp); free(r);
+  dae_free(d);
+  ode_rotary_free(o);
   tu_free(&sm);
 }
 

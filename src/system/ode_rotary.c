@@ -11,6 +11,9 @@
  *   omega (a, c)       theta rows b..b+2 (T_a^-1[:, c]); force rows of
  *                      C[:, b..b+2] T_a^-1[:, c]
  * plus every diagonal entry.  b = the first q index of node a's rotations.
+ * A translation coupled to another by a string's consistent mass (a pair,
+ * system.h: mpair) feeds both pair rows: zrow2 and zscale2 hold the second
+ * (the off-diagonal entry of the pair's inverse 2 x 2 mass), -1 elsewhere.
  */
 #include "ode_rotary.h"
 
@@ -49,7 +52,8 @@ void ode_rotary_dtinv(const double th[3], const double w[3], double D[9])
 void ode_rotary_free(gallop_ode *o)
 {
   if (!o) return;
-  free(o->mass); free(o->inertia); free(o->qrot); free(o->zrow); free(o->zscale);
+  free(o->mass); free(o->inertia); free(o->qrot); free(o->zrow); free(o->zscale); free(o->zrow2);
+  free(o->zscale2); free(o->pair_mass);
   free(o->rot_node); free(o->qnode); free(o->rk); free(o->colptr); free(o->rowind);
   free(o->qd); free(o->F); free(o->K); free(o->C); free(o->w); free(o->Tinv); free(o->D);
   free(o);
@@ -62,11 +66,14 @@ static void visit_column(const gallop_ode *o, int j, const double *K, const doub
   const gallop_system *s = o->sys;
   const int nq = o->nq, nt = o->nt;
 #define ADD(row, val) do { if (w) w[row] += (val); else mark[row] = 1; } while (0)
+  /* force row rs times val, into the v' / omega' rows it feeds */
+#define ADDF(rs, val) do { ADD(o->zrow[rs], w ? o->zscale[rs] * (val) : 0.0); \
+                           if (o->zrow2[rs] >= 0) ADD(o->zrow2[rs], w ? o->zscale2[rs] * (val) : 0.0); } while (0)
   if (!w) mark[j] = 1;
   if (j < nq) {
     for (sunindextype p = s->colptr[j]; p < s->colptr[j + 1]; p++) {
       const int rs = (int)s->rowind[p];
-      ADD(o->zrow[rs], w ? o->zscale[rs] * K[p] : 0.0);
+      ADDF(rs, w ? K[p] : 0.0);
     }
     if (s->is_trans[j]) return;
     const int a = o->qnode[j], b = o->rot_node[a], cc = j - b;
@@ -76,7 +83,7 @@ static void visit_column(const gallop_ode *o, int j, const double *K, const doub
       const double dcoef = w ? Da[3 * c2 + cc] : 0.0;
       for (sunindextype p = s->colptr[col]; p < s->colptr[col + 1]; p++) {
         const int rs = (int)s->rowind[p];
-        ADD(o->zrow[rs], w ? o->zscale[rs] * C[p] * dcoef : 0.0);
+        ADDF(rs, w ? C[p] * dcoef : 0.0);
       }
       ADD(b + c2, dcoef);
     }
@@ -85,7 +92,7 @@ static void visit_column(const gallop_ode *o, int j, const double *K, const doub
     ADD(col, 1.0);
     for (sunindextype p = s->colptr[col]; p < s->colptr[col + 1]; p++) {
       const int rs = (int)s->rowind[p];
-      ADD(o->zrow[rs], w ? o->zscale[rs] * C[p] : 0.0);
+      ADDF(rs, w ? C[p] : 0.0);
     }
   } else {
     const int qi = o->qrot[j - nq - nt], a = o->qnode[qi], b = o->rot_node[a], cc = qi - b;
@@ -96,11 +103,46 @@ static void visit_column(const gallop_ode *o, int j, const double *K, const doub
       ADD(b + c2, tcoef);
       for (sunindextype p = s->colptr[col]; p < s->colptr[col + 1]; p++) {
         const int rs = (int)s->rowind[p];
-        ADD(o->zrow[rs], w ? o->zscale[rs] * C[p] * tcoef : 0.0);
+        ADDF(rs, w ? C[p] * tcoef : 0.0);
       }
     }
   }
+#undef ADDF
 #undef ADD
+}
+
+/* The strings' consistent masses: each pair (a, b) of translations with the
+ * lumped masses m_a, m_b and the coupling m_ab makes the 2 x 2 block
+ * [m_a m_ab; m_ab m_b] of the mass matrix, whose inverse
+ * [m_b -m_ab; -m_ab m_a] / (m_a m_b - m_ab^2) maps the force rows a and b
+ * to v_a' and v_b'.  The pairs must be disjoint (one string per DOF). */
+static int mass_pairs(gallop_ode *o, char *err, size_t errlen)
+{
+  const gallop_system *s = o->sys;
+  for (int i = 0; i < o->nq; i++) { o->zrow2[i] = -1; o->zscale2[i] = 0.0; }
+  for (int k = 0; k < s->nmpair; k++) {
+    const int a = s->mpair[2 * k], b = s->mpair[2 * k + 1];
+    if (o->zrow2[a] >= 0 || o->zrow2[b] >= 0 || !s->is_trans[a] || !s->is_trans[b]) {
+      snprintf(err, errlen, "rotary inertia ODE: a translation coupled to two others by strings' masses "
+               "(DOFs %d and %d); integrate the DAE with ida (rotary_inertia = 0)", a, b);
+      return -1;
+    }
+    const double ma = s->node_mass[o->qnode[a]], mb = s->node_mass[o->qnode[b]], mab = s->mpair_mass[k];
+    const double det = ma * mb - mab * mab;
+    if (!(det > 0.0)) {
+      snprintf(err, errlen, "rotary inertia ODE: the mass of DOFs %d and %d is not positive definite "
+               "(%g, %g and coupling %g kg)", a, b, ma, mb, mab);
+      return -1;
+    }
+    o->zscale[a] = -mb / det;
+    o->zscale[b] = -ma / det;
+    o->zrow2[a] = o->zrow[b];
+    o->zscale2[a] = mab / det;
+    o->zrow2[b] = o->zrow[a];
+    o->zscale2[b] = mab / det;
+    o->pair_mass[k] = mab;
+  }
+  return 0;
 }
 
 gallop_ode *ode_rotary_create(gallop_system *s, double rotary_inertia, char *err, size_t errlen)
@@ -109,10 +151,10 @@ gallop_ode *ode_rotary_create(gallop_system *s, double rotary_inertia, char *err
     snprintf(err, errlen, "rotary inertia ODE: section.rotary_inertia must be > 0 (got %g)", rotary_inertia);
     return NULL;
   }
-  if (s->nw || s->nmpair) {
-    snprintf(err, errlen, "rotary inertia ODE: this line section has %s, whose inertia couples DOFs "
-             "(an eccentric mass, a string between two moving ends); integrate its DAE with ida "
-             "(rotary_inertia = 0)", s->nw ? "pendulums" : "strings on flexible towers");
+  if (s->nw) {
+    snprintf(err, errlen, "rotary inertia ODE: this line section has pendulums, whose eccentric mass "
+             "couples a node's translations and rotations through its configuration; integrate its "
+             "DAE with ida (rotary_inertia = 0)");
     return NULL;
   }
   gallop_ode *o = calloc(1, sizeof *o);
@@ -126,6 +168,9 @@ gallop_ode *ode_rotary_create(gallop_system *s, double rotary_inertia, char *err
   o->qrot = malloc(((size_t)nr + 1) * sizeof *o->qrot);
   o->zrow = malloc((size_t)nq * sizeof *o->zrow);
   o->zscale = malloc((size_t)nq * sizeof *o->zscale);
+  o->zrow2 = malloc((size_t)nq * sizeof *o->zrow2);
+  o->zscale2 = malloc((size_t)nq * sizeof *o->zscale2);
+  o->pair_mass = malloc(((size_t)s->nmpair + 1) * sizeof *o->pair_mass);
   o->rot_node = malloc((size_t)nn * sizeof *o->rot_node);
   o->qnode = malloc((size_t)nq * sizeof *o->qnode);
   o->rk = malloc((size_t)nq * sizeof *o->rk);
@@ -138,7 +183,8 @@ gallop_ode *ode_rotary_create(gallop_system *s, double rotary_inertia, char *err
   o->Tinv = malloc((size_t)9 * nn * sizeof *o->Tinv);
   o->D = malloc((size_t)9 * nn * sizeof *o->D);
   unsigned char *mark = calloc((size_t)n, 1);
-  if (!o->mass || !o->inertia || !o->qrot || !o->zrow || !o->zscale || !o->rot_node || !o->qnode ||
+  if (!o->mass || !o->inertia || !o->qrot || !o->zrow || !o->zscale || !o->zrow2 || !o->zscale2 ||
+      !o->pair_mass || !o->rot_node || !o->qnode ||
       !o->rk || !o->colptr || !o->qd || !o->F || !o->K || !o->C || !o->w || !o->Tinv || !o->D || !mark) {
     snprintf(err, errlen, "out of memory");
     free(mark); ode_rotary_free(o);
@@ -191,6 +237,8 @@ gallop_ode *ode_rotary_create(gallop_system *s, double rotary_inertia, char *err
       return NULL;
     }
 
+  if (mass_pairs(o, err, errlen)) { free(mark); ode_rotary_free(o); return NULL; }
+
   /* pattern: two passes, count then fill (rows sorted by scanning mark) */
   o->colptr[0] = 0;
   for (int pass = 0; pass < 2; pass++) {
@@ -242,6 +290,8 @@ static void fill_rhs(const gallop_ode *o, const double *z, double *f)
     f[i] = s->is_trans[i] ? 0.0 : o->qd[i];
     f[o->zrow[i]] = o->zscale[i] * o->F[i];
   }
+  for (int i = 0; i < o->nq; i++)   /* after every row's own term: the pairs' other one */
+    if (o->zrow2[i] >= 0) f[o->zrow2[i]] += o->zscale2[i] * o->F[i];
   for (int k = 0; k < o->nt; k++) f[s->tdof[k]] = z[o->nq + k];
 }
 
@@ -278,6 +328,9 @@ double ode_rotary_kinetic_energy(const gallop_ode *o, const double *z)
 {
   double e = 0.0;
   for (int k = 0; k < o->nt; k++) e += 0.5 * o->mass[k] * z[o->nq + k] * z[o->nq + k];
+  const gallop_system *s = o->sys;
+  for (int k = 0; k < s->nmpair; k++)   /* m_ab v_a v_b: twice the half of the symmetric pair */
+    e += o->pair_mass[k] * z[o->zrow[s->mpair[2 * k]]] * z[o->zrow[s->mpair[2 * k + 1]]];
   for (int r = 0; r < o->nr; r++) {
     const double w = z[o->nq + o->nt + r];
     e += 0.5 * o->inertia[r] * w * w;

@@ -23,9 +23,17 @@
  * bending axes the same value is a modelling simplification (it adds a small
  * rotary inertia to the bending rotations, which the massless model has not).
  *
- * Restriction: every node must have either all three rotations free or none
- * (true of the cable models, clamped or pinned); ode_rotary_create reports
- * any other model.
+ * A line section's insulator strings on flexible towers add consistent
+ * masses between the string's two ends (system.h: mpair, m/6 per
+ * direction): v' = -M^-1 F_t with the pair's 2 x 2 block of M inverted in
+ * closed form, so such a pair's force rows feed both of its v' rows.
+ *
+ * Restrictions: every node must have either all three rotations free or
+ * none (true of the cable models, clamped or pinned); a translation may be
+ * in one pair at most; no pendulums (their eccentric mass couples the
+ * node's translations and rotations through the configuration:
+ * integrate their DAE with ida).  ode_rotary_create reports any other
+ * model.
  *
  * The Jacobian df/dz is exact and analytic: it uses K = dF/dq and
  * C = dF/dqd of the assembly, T^-1(theta) and the derivative of
@@ -47,7 +55,11 @@ typedef struct {
   double *inertia;          /* nr: lumped rotary inertia of each omega, kg m^2  */
   int *qrot;                /* nr: q index of each omega component (theta of the same axis) */
   int *zrow;                /* nq: row of z' that system row i feeds (v or omega row) */
-  double *zscale;           /* nq: -1/m or -1/J for that row                    */
+  double *zscale;           /* nq: -1/m or -1/J for that row (a string's pair:
+                               minus the diagonal entry of its inverse mass)  */
+  int *zrow2;               /* nq: the second v row a pair's force row feeds, or -1 */
+  double *zscale2;          /* nq: minus the off-diagonal entry of the pair's inverse */
+  double *pair_mass;        /* nmpair: the coupling masses m_ab, kg            */
   int *rot_node;            /* nnodes: first q index of the node's theta, or -1 */
   int *qnode;               /* nq: node of each q DOF                           */
   int *rk;                  /* nq: index in omega of a rotational DOF, or -1    */

@@ -223,6 +223,21 @@ awk -F, -v w="$sec_w" -v f="$sec_f" 'NR == 2 { h = ($11 == "hopf" && ($1 - w) ^ 
   && ok "section branch: the Hopf end at the onset, period 1/f, a stable first orbit" \
   || bad "section branch: $(tail -n +2 "$T/sec_br.csv" | cut -c1-80 | tr '\n' '|')"
 
+# compare on the five-span section (strings on flexible towers: their
+# coupling masses in the rotary-inertia ODE, ode_rotary.h): every run
+# completes and CVODE at rtol 1e-6 agrees with the reference to 1e-6 m; the
+# pendulum section is refused with the reason and the way out (ida)
+"$G" compare "$root/models/sections/five_span.cfg" --set line.elements=8 --set line.grading.end_length=20 \
+  --wind 10 --duration 2 --rotary-inertia 2e-3 --integrators ida,cvode --out "$T/sec_cmp.csv" > /dev/null 2>&1 \
+  && awk -F, 'NR > 1 { n++; if ($4 != "yes") bad = 1; if ($1 == "cvode" && $2 == 1e-06 && $6 + 0 < 1e-6) c = 1 }
+    END { exit !(n >= 6 && !bad && c) }' "$T/sec_cmp.csv" \
+  && ok "section compare: ida and cvode on flexible towers, cvode rtol 1e-6 within 1e-6 m" \
+  || bad "section compare: $(cut -d, -f1-6 "$T/sec_cmp.csv" | tr '\n' '|')"
+if "$G" compare "$root/models/sections/three_span_pendulums.cfg" --wind 3 --duration 1 --rotary-inertia 2e-3 \
+  --out "$T/sec_cmp_p.csv" > "$T/sec_cmp_p.txt" 2>&1; then bad "section compare with pendulums: accepted"
+elif grep -q "pendulums.*ida" "$T/sec_cmp_p.txt"; then ok "section compare with pendulums: refused, names ida"
+else bad "section compare with pendulums: $(tail -1 "$T/sec_cmp_p.txt")"; fi
+
 # 5d. units (issue 26 item 7): every column of a CSV has its unit in the
 #     .meta's units line, in header order, none unknown ("?"); the table of
 #     docs/cli.md is the same source's (scripts/columns_doc.sh --check)
