@@ -25,6 +25,7 @@
 #include "core/so3.h"
 #include "io/vtk_write.h"
 #include "model/cable_theory.h"
+#include "model/model_ice.h"
 #include "test_util.h"
 
 #define MASS 1.80
@@ -274,4 +275,70 @@ Test(section_model, vtk_draws_the_strings_as_cells)
   unlink(path);
   rmdir(dir);
   tu_free(&sm);
+}
+
+/* ---- a span's ice as ice (issue 26's keys on one span) --------------------- */
+
+/* Radial ice of t = 10 mm on the middle span of d = 28.1 mm, 1.5 kg/m bare:
+ * the closed forms of a uniform layer, independent of model_ice.c: area
+ * pi t (d + t), mass 900 kg/m^3 times it, centroid on the axis (e = 0),
+ * width d + 2 t; the other spans keep the bare conductor and the model's
+ * aerodynamic diameter.  A crescent of the same t moves the weight off the
+ * axis, e = m_ice c / (m_bare + m_ice) > 0 (c of ice_geometry), and the
+ * span's explicit ice.eccentricity wins over it. */
+Test(section_model, a_span_takes_its_ice_as_thickness_and_shape)
+{
+  const double d = 0.0281, t = 0.01, bare = 1.5;
+  const char *kv[] = { "section.mass", "1.5", "section.diameter", "0.0281", "line.spans[1].ice.thickness", "0.01" };
+  gallop_model *m = tu_read_variant("models/sections/three_span.cfg", 3, kv);
+  const gallop_line *L = m->line;
+  const double area = M_PI * t * (d + t);
+  cr_expect_float_eq(L->span[1].mass, bare + 900.0 * area, 1e-12, "iced span: %.9g kg/m", L->span[1].mass);
+  cr_expect_float_eq(L->span[0].mass, bare, 0);
+  cr_expect_float_eq(L->span[2].mass, bare, 0);
+  const int set = m->aero_set_of[L->span[1].first_aero];
+  cr_assert_geq(set, 0, "the iced span has its own aerodynamic set");
+  cr_expect_float_eq(m->aero_sets[set].D, d + 2.0 * t, 1e-15, "iced width %.9g m", m->aero_sets[set].D);
+  cr_expect_eq(m->aero_set_of[L->span[0].first_aero], -1);
+  cr_expect_eq(m->aero_set_of[L->span[2].first_aero], -1);
+  if (m->elem_ecc) cr_expect_float_eq(m->elem_ecc[L->span[1].first_elem], 0.0, 1e-15);
+  model_free(m);
+
+  const char *kc[] = { "section.mass", "1.5", "section.diameter", "0.0281", "line.spans[1].ice.thickness", "0.01",
+                       "line.spans[1].ice.shape", "\"crescent\"" };
+  m = tu_read_variant("models/sections/three_span.cfg", 4, kc);
+  ice_geom g;
+  char why[128];
+  cr_assert_eq(ice_geometry(ICE_SHAPE_CRESCENT, d, t, 0, &g, why, sizeof why), 0, "%s", why);
+  const double mi = 900.0 * g.area;
+  cr_assert_not_null(m->elem_ecc);
+  cr_expect_float_eq(m->elem_ecc[m->line->span[1].first_elem], mi * g.centroid / (bare + mi), 1e-15);
+  cr_expect_gt(m->elem_ecc[m->line->span[1].first_elem], 1e-3);
+  cr_expect_float_eq(m->elem_ecc[m->line->span[0].first_elem], 0.0, 0);
+  model_free(m);
+
+  const char *ke[] = { "section.mass", "1.5", "section.diameter", "0.0281", "line.spans[1].ice.thickness", "0.01",
+                       "line.spans[1].ice.shape", "\"crescent\"", "line.spans[1].ice.eccentricity", "0.002" };
+  m = tu_read_variant("models/sections/three_span.cfg", 5, ke);
+  cr_expect_float_eq(m->elem_ecc[m->line->span[1].first_elem], 0.002, 0);
+  model_free(m);
+}
+
+Test(section_errors, a_span_ice_as_ice_refusals_name_their_key)
+{
+  char err[1024];
+  const char *nod[] = { "line.spans[1].ice.thickness", "0.01" };
+  cr_expect_null(tu_try_variant("models/sections/three_span.cfg", 1, nod, err, sizeof err));
+  cr_expect_not_null(strstr(err, "key 'line.spans[1].ice.thickness': needs section.diameter"), "%s", err);
+  const char *two[] = { "section.diameter", "0.0281", "line.spans[1].section.mass", "3.0",
+                        "line.spans[1].ice.thickness", "0.01" };
+  cr_expect_null(tu_try_variant("models/sections/three_span.cfg", 3, two, err, sizeof err));
+  cr_expect_not_null(strstr(err, "key 'line.spans[1].ice.thickness'"), "%s", err);
+  cr_expect_not_null(strstr(err, "give one"), "%s", err);
+  const char *shp[] = { "section.diameter", "0.0281", "line.spans[1].ice.shape", "\"D\"" };
+  cr_expect_null(tu_try_variant("models/sections/three_span.cfg", 2, shp, err, sizeof err));
+  cr_expect_not_null(strstr(err, "key 'line.spans[1].ice.shape': needs ice.thickness"), "%s", err);
+  const char *mm[] = { "section.diameter", "0.0281", "line.spans[1].ice.thickness", "10" };
+  cr_expect_null(tu_try_variant("models/sections/three_span.cfg", 2, mm, err, sizeof err));
+  cr_expect_not_null(strstr(err, "check units"), "%s", err);
 }

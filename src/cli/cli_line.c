@@ -43,6 +43,11 @@ static void check_spans(FILE *f, const gallop_model *m)
     fprintf(f, "span%d_elements = %d (aerodynamic %d, grading ratio %.6g)\n", k + 1, sp->nelem, sp->naero,
             sp->grading_ratio);
     fprintf(f, "span%d_mass = %.6g kg/m\n", k + 1, sp->mass);
+    /* the span's own ice (line.spans[k].ice) or the model's */
+    const double e = m->elem_ecc ? m->elem_ecc[sp->first_elem] : m->ice_e;
+    const int set = m->aero_set_of && sp->naero > 0 ? m->aero_set_of[sp->first_aero] : -1;
+    fprintf(f, "span%d_ice_eccentricity = %.6g m\n", k + 1, e);
+    fprintf(f, "span%d_aero_diameter = %.6g m\n", k + 1, set >= 0 ? m->aero_sets[set].D : m->D);
     fprintf(f, "span%d_sag = %.6f m (stringing state, below the chord between the clamps)\n", k + 1, sp->sag);
     fprintf(f, "span%d_sag_ratio = 1/%.4g\n", k + 1, l / sp->sag);
     fprintf(f, "span%d_horizontal_tension = %.6g N\n", k + 1, L->H);

@@ -69,6 +69,9 @@ typedef struct {
                                the clamp-to-clamp chord                         */
   double x0;                /* m: abscissa of the catenary's vertex from the near clamp */
   double mass;              /* kg/m of the span's conductor (its section.mass)   */
+  double ice_diameter;      /* m: the iced width of the span's own ice.thickness,
+                               its aerodynamic diameter unless its aero.diameter
+                               says; 0 without                                  */
   double unstretched;       /* m: sum of its stress-free element lengths         */
   double grading_ratio;     /* 1 = uniform                                       */
 } line_span;

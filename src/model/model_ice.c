@@ -105,67 +105,79 @@ static int read_conductor_diameter(mk_ctx *c, const config_setting_t *root, gall
   return 0;
 }
 
-/* ice.thickness or ice.max_thickness, ice.shape: the geometry. */
-static int read_ice_geometry(mk_ctx *c, const config_setting_t *ice, gallop_model *m)
+/* PATH.thickness or PATH.max_thickness, PATH.shape: the geometry on a
+ * conductor of diameter d (0: not given). */
+static int read_ice_geometry(mk_ctx *c, const config_setting_t *ice, const char *path, double d, gallop_ice *I)
 {
-  gallop_ice *I = &m->ice;
   const config_setting_t *st = config_setting_get_member(ice, "thickness");
   const config_setting_t *sm = config_setting_get_member(ice, "max_thickness");
   const config_setting_t *ss = config_setting_get_member(ice, "shape");
   const config_setting_t *sd = config_setting_get_member(ice, "density");
+  char key[128];
   if (st && sm)
-    return mk_error(c, sm, "ice.max_thickness", "give either ice.thickness (radial-equivalent) or "
-                    "ice.max_thickness, not both");
+    return mk_error(c, sm, mk_keypath(key, sizeof key, path, "max_thickness"),
+                    "give either ice.thickness (radial-equivalent) or ice.max_thickness, not both");
   if (!st && !sm) {
     const config_setting_t *s = ss ? ss : sd;
     if (s)
-      return mk_error(c, s, ss ? "ice.shape" : "ice.density",
+      return mk_error(c, s, mk_keypath(key, sizeof key, path, ss ? "shape" : "density"),
                       "needs ice.thickness (radial-equivalent, m) or ice.max_thickness");
     return 0;
   }
-  const char *key = st ? "thickness" : "max_thickness";
+  const char *name = st ? "thickness" : "max_thickness";
   double t = 0.0;
-  if (mk_number(c, ice, "ice", key, MK_REQUIRED, MK_POSITIVE, &t) < 0) return -1;
-  char full[64];
-  snprintf(full, sizeof full, "ice.%s", key);
+  if (mk_number(c, ice, path, name, MK_REQUIRED, MK_POSITIVE, &t) < 0) return -1;
+  mk_keypath(key, sizeof key, path, name);
   if (t > GALLOP_ICE_THICKNESS_MAX)
-    return mk_error(c, st ? st : sm, full, "%g m of ice is absurd: check units (m, not mm)", t);
-  if (!(I->conductor_diameter > 0.0))
-    return mk_error(c, st ? st : sm, full,
+    return mk_error(c, st ? st : sm, key, "%g m of ice is absurd: check units (m, not mm)", t);
+  if (!(d > 0.0))
+    return mk_error(c, st ? st : sm, key,
                     "needs section.diameter, the bare conductor's diameter (m), to derive the ice's area");
-  const char *name = "radial";
-  if (mk_string(c, ice, "ice", "shape", MK_OPTIONAL, &name) < 0) return -1;
-  I->shape = ice_shape_from_name(name);
+  const char *shape = "radial";
+  if (mk_string(c, ice, path, "shape", MK_OPTIONAL, &shape) < 0) return -1;
+  I->shape = ice_shape_from_name(shape);
   if (I->shape == ICE_SHAPE_NONE)
-    return mk_error(c, ss, "ice.shape", "must be \"radial\", \"crescent\" or \"D\" (got \"%s\")", name);
+    return mk_error(c, ss, mk_keypath(key, sizeof key, path, "shape"),
+                    "must be \"radial\", \"crescent\" or \"D\" (got \"%s\")", shape);
   char why[256];
-  if (ice_geometry(I->shape, I->conductor_diameter, t, sm != NULL, &I->geom, why, sizeof why) < 0)
-    return mk_error(c, st ? st : sm, full, "%s", why);
+  mk_keypath(key, sizeof key, path, name);
+  if (ice_geometry(I->shape, d, t, sm != NULL, &I->geom, why, sizeof why) < 0)
+    return mk_error(c, st ? st : sm, key, "%s", why);
   return 0;
 }
 
-/* ice.density or ice.mass: the ice's mass per metre. */
-static int read_ice_mass(mk_ctx *c, const config_setting_t *ice, gallop_model *m)
+/* PATH.density or PATH.mass: the ice's mass per metre on a bare conductor
+ * of `bare` kg/m. */
+static int read_ice_mass(mk_ctx *c, const config_setting_t *ice, const char *path, double bare, gallop_ice *I)
 {
-  gallop_ice *I = &m->ice;
   const config_setting_t *sd = config_setting_get_member(ice, "density");
   const config_setting_t *sm = config_setting_get_member(ice, "mass");
+  char key[128];
   if (sd && sm)
-    return mk_error(c, sm, "ice.mass", "give either ice.density or ice.mass (kg/m), not both");
+    return mk_error(c, sm, mk_keypath(key, sizeof key, path, "mass"),
+                    "give either ice.density or ice.mass (kg/m), not both");
   I->density = GALLOP_ICE_DENSITY_DEFAULT;
-  if (mk_number(c, ice, "ice", "density", MK_OPTIONAL, MK_POSITIVE, &I->density) < 0) return -1;
-  if (mk_range(c, ice, "ice", "density", I->density, GALLOP_ICE_DENSITY_MIN, GALLOP_ICE_DENSITY_MAX,
+  if (mk_number(c, ice, path, "density", MK_OPTIONAL, MK_POSITIVE, &I->density) < 0) return -1;
+  if (mk_range(c, ice, path, "density", I->density, GALLOP_ICE_DENSITY_MIN, GALLOP_ICE_DENSITY_MAX,
                "kg/m^3") < 0)
     return -1;
   I->mass = I->shape != ICE_SHAPE_NONE ? I->density * I->geom.area : 0.0;
   if (sm) {
     I->mass_given = 1;
-    if (mk_number(c, ice, "ice", "mass", MK_REQUIRED, MK_NONNEG, &I->mass) < 0) return -1;
+    if (mk_number(c, ice, path, "mass", MK_REQUIRED, MK_NONNEG, &I->mass) < 0) return -1;
   }
-  if (I->conductor_mass + I->mass > GALLOP_MASS_MAX)
-    return mk_error(c, sm ? sm : ice, sm ? "ice.mass" : "ice",
-                    "the iced conductor would weigh %g kg per metre: check units (kg/m, m)",
-                    I->conductor_mass + I->mass);
+  if (bare + I->mass > GALLOP_MASS_MAX)
+    return mk_error(c, sm ? sm : ice, sm ? mk_keypath(key, sizeof key, path, "mass") : path,
+                    "the iced conductor would weigh %g kg per metre: check units (kg/m, m)", bare + I->mass);
+  return 0;
+}
+
+int model_ice_as_ice(mk_ctx *c, const config_setting_t *ice, const char *path, double d, double bare,
+                     gallop_ice *I)
+{
+  if (read_ice_geometry(c, ice, path, d, I) < 0 || read_ice_mass(c, ice, path, bare, I) < 0) return -1;
+  const double total = bare + I->mass;
+  I->eccentricity = total > 0.0 ? I->mass * I->geom.centroid / total : 0.0;
   return 0;
 }
 
@@ -191,14 +203,9 @@ int model_read_ice(mk_ctx *c, const config_setting_t *root, const config_setting
   if (fabs(m->ice_angle) > GALLOP_ANGLE_MAX)
     return mk_error(c, config_setting_get_member(ice, "angle"), "ice.angle",
                     "must lie within [-360, 360] (got %g; check units: degrees)", m->ice_angle);
-  if (read_ice_geometry(c, ice, m) < 0 || read_ice_mass(c, ice, m) < 0) return -1;
-  /* the weight m g of the iced conductor acts at e from the conductor's
-   * axis: e = m_ice c / (m_conductor + m_ice) (the bare conductor's own
-   * centroid is on its axis) */
-  const double total = I->conductor_mass + I->mass;
-  I->eccentricity = total > 0.0 ? I->mass * I->geom.centroid / total : 0.0;
+  if (model_ice_as_ice(c, ice, "ice", I->conductor_diameter, I->conductor_mass, I) < 0) return -1;
   if (!I->eccentricity_given) m->ice_e = I->eccentricity;
-  m->mass = total;
+  m->mass = I->conductor_mass + I->mass;
   return 0;
 }
 

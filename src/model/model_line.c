@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "model/mesh_grading.h"
+#include "model/model_ice_read.h"
 
 /* Above these a value is taken for a unit mistake. */
 #define INSULATOR_LENGTH_MAX 100.0   /* m    */
@@ -129,11 +130,45 @@ static int read_line_top(mk_ctx *c, const config_setting_t *g, gallop_model *m, 
   return mk_range(c, g, "line", "ground", L->ground, -GALLOP_COORD_MAX, GALLOP_COORD_MAX, "m") < 0 ? -1 : 0;
 }
 
-/* section = { mass; }, ice = { eccentricity; angle; } of one span. */
-static int read_span_overrides(mk_ctx *c, const config_setting_t *g, const char *gpath, line_span_spec *s)
+/* A span's ice as ice (model_ice_as_ice on the model's bare conductor, as
+ * the model's own ice group): the span's mass, its eccentricity (unless its
+ * ice.eccentricity is given) and its iced width (its aero diameter unless
+ * its aero.diameter is given).  Nothing without thickness, max_thickness or
+ * mass. */
+static int read_span_ice_as_ice(mk_ctx *c, const config_setting_t *ice, const char *path,
+                                const gallop_model *m, line_span_spec *s)
+{
+  const config_setting_t *st = config_setting_get_member(ice, "thickness");
+  const config_setting_t *smx = config_setting_get_member(ice, "max_thickness");
+  const config_setting_t *sm = config_setting_get_member(ice, "mass");
+  gallop_ice I;
+  memset(&I, 0, sizeof I);
+  if (model_ice_as_ice(c, ice, path, m->ice.conductor_diameter, m->ice.conductor_mass, &I) < 0) return -1;
+  if (!st && !smx && !sm) return 0;
+  if (s->has_mass) {
+    char key[128];
+    return mk_error(c, st ? st : smx ? smx : sm, mk_keypath(key, sizeof key, path, st ? "thickness" :
+                    smx ? "max_thickness" : "mass"),
+                    "the span's ice would add to its section.mass, which is already the iced mass: give one");
+  }
+  s->mass = m->ice.conductor_mass + I.mass;
+  s->has_mass = 1;
+  if (!s->has_ecc) {
+    s->ecc = I.eccentricity;
+    s->has_ecc = 1;
+  }
+  s->ice_diameter = I.shape != ICE_SHAPE_NONE ? I.geom.width : 0.0;
+  return 0;
+}
+
+/* section = { mass; }, ice = { eccentricity; angle; and the ice as ice } of
+ * one span. */
+static int read_span_overrides(mk_ctx *c, const config_setting_t *g, const char *gpath, const gallop_model *m,
+                               line_span_spec *s)
 {
   static const char *const skeys[] = { "mass", NULL };
-  static const char *const ikeys[] = { "eccentricity", "angle", NULL };
+  static const char *const ikeys[] = { "eccentricity", "angle", "thickness", "max_thickness", "shape",
+                                       "density", "mass", NULL };
   char path[96];
   const config_setting_t *sec = subgroup(c, g, gpath, "section");
   if (c->failed) return -1;
@@ -165,6 +200,7 @@ static int read_span_overrides(mk_ctx *c, const config_setting_t *g, const char 
     if (s->has_angle < 0) return -1;
     if (mk_range(c, ice, path, "angle", s->ice_angle, -GALLOP_ANGLE_MAX, GALLOP_ANGLE_MAX, "deg") < 0)
       return -1;
+    if (read_span_ice_as_ice(c, ice, path, m, s) < 0) return -1;
   }
   return 0;
 }
@@ -191,6 +227,7 @@ static int read_spans(mk_ctx *c, const config_setting_t *g, gallop_model *m, lin
     snprintf(path, sizeof path, "line.spans[%d]", k);
     line_span_spec *s = sp->span + k;
     *s = *def;
+    s->ice_diameter = 0.0;
     s->g = sg;
     s->mass = m->mass;
     s->ecc = m->ice_e;
@@ -218,9 +255,10 @@ static int read_spans(mk_ctx *c, const config_setting_t *g, gallop_model *m, lin
                       "must be shorter than the uniform spacing length/elements = %g m of span %d (got %g m)",
                       spn->length / s->nelem, k + 1, s->grading_end);
     }
-    if (read_span_overrides(c, sg, path, s) < 0) return -1;
+    if (read_span_overrides(c, sg, path, m, s) < 0) return -1;
     spn->nelem = s->nelem;
     spn->mass = s->mass;
+    spn->ice_diameter = s->ice_diameter;
     total += s->nelem;
   }
   if (total > GALLOP_ELEMENTS_MAX)

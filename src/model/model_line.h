@@ -37,6 +37,7 @@ typedef struct {
   double ecc;                   /* m                                     */
   double ice_angle;             /* degrees                               */
   int has_mass, has_ecc, has_angle;
+  double ice_diameter;          /* m: from the span's ice.thickness, or 0 */
 } line_span_spec;
 
 typedef struct {

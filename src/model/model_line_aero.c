@@ -26,15 +26,19 @@ static const config_setting_t *span_setting(const config_setting_t *root, int k,
 }
 
 /* spans[k].aero = { density; diameter; table; moment; } over the model's. */
-static int read_span_aero(mk_ctx *c, const config_setting_t *ag, int k, gallop_model *m, gallop_aero_set *set)
+/* The span's aero group ag (or NULL: the model's aero with the span's iced
+ * width D). */
+static int read_span_aero(mk_ctx *c, const config_setting_t *ag, int k, gallop_model *m, double D,
+                          gallop_aero_set *set)
 {
   static const char *const keys[] = { "density", "diameter", "table", "moment", NULL };
   char path[64];
   snprintf(path, sizeof path, "line.spans[%d].aero", k);
+  *set = (gallop_aero_set){ m->rho, D, m->aero_moment, NULL, NULL };
+  if (!ag) return 0;
   if (config_setting_type(ag) != CONFIG_TYPE_GROUP)
     return mk_error(c, ag, path, "must be a group { diameter = ..; table = \"..\"; } (got %s)", mk_type_name(ag));
   if (mk_check_keys(c, ag, path, keys) < 0) return -1;
-  *set = (gallop_aero_set){ m->rho, m->D, m->aero_moment, NULL, NULL };
   if (mk_number(c, ag, path, "density", MK_OPTIONAL, MK_POSITIVE, &set->rho) < 0) return -1;
   if (mk_range(c, ag, path, "density", set->rho, 0.0, GALLOP_DENSITY_MAX, "kg/m^3") < 0) return -1;
   if (mk_number(c, ag, path, "diameter", MK_OPTIONAL, MK_POSITIVE, &set->D) < 0) return -1;
@@ -81,9 +85,10 @@ int model_line_aero(mk_ctx *c, const config_setting_t *root, const config_settin
     const int s = spn->nelem / (2 * spn->naero), f = spn->first_node;
     const config_setting_t *ag = span_setting(root, k, "aero");
     int set = -1;
-    if (ag) {
+    if (ag || spn->ice_diameter > 0.0) {   /* its own aero, or its own ice's width */
       set = m->naero_sets++;
-      if (read_span_aero(c, ag, k, m, m->aero_sets + set) < 0) return -1;
+      const double D = spn->ice_diameter > 0.0 ? spn->ice_diameter : m->D;
+      if (read_span_aero(c, ag, k, m, D, m->aero_sets + set) < 0) return -1;
     }
     for (int j = 0; j < spn->naero; j++) {
       const int e = spn->first_aero + j;
