@@ -16,9 +16,9 @@
 #               multipliers_three.csv.  Off by default: 320 s of CPU
 #               (docs/results.md)
 #   branch      with SECTIONS_BRANCH=1 only: gallop branch from the
-#               section's Hopf point, 20 points (past its torus point at
-#               2.3795 m/s): sections_branch_three.csv and its figure
-#               sections_branch_three.png.  Off by default: about 1200 s
+#               section's Hopf point, 60 points (to 7.0 m/s, past four
+#               torus points): sections_branch_three.csv and its figure
+#               sections_branch_three.png.  Off by default: about 2500 s
 #               of CPU (docs/results.md)
 # Writes into OUT; scratch in OUT/tmp.
 set -euo pipefail
@@ -57,7 +57,7 @@ if [ "${SECTIONS_ORBIT:-0}" = 1 ]; then
     --multipliers "$out/sections_multipliers_three.csv" > "$out/sections_orbit_three.txt" || true
 fi
 if [ "${SECTIONS_BRANCH:-0}" = 1 ]; then
-  "$GALLOP" branch "$three" --wind-range 2:10 --max-points 20 --out "$out/sections_branch_three.csv" \
+  "$GALLOP" branch "$three" --wind-range 2:10 --max-points 60 --out "$out/sections_branch_three.csv" \
     > "$tmp/sections_branch_three.txt"
   gabs=$(cd "$(dirname "$GALLOP")" && pwd)/$(basename "$GALLOP")
   (cd "$out" && "$gabs" plot branch sections_branch_three.csv --out sections_branch_three.png \
