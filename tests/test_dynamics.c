@@ -534,7 +534,8 @@ Test(dynamics, still_air_energy_with_rotary_inertia_cvode, .timeout = 300)
  * DAE residual (y = [q, v], y' = [theta', v']) must zero its translational
  * force rows, F_t(q, qd) + M v' = 0, with M the DAE's (lumped masses plus
  * the pairs' couplings).  A pair's inverse mass wrong, or left out, leaves
- * rows of the size of the forces. */
+ * rows of the size of the forces.  The ODE's kinetic energy against
+ * 1/2 v.(M v) with the DAE's M likewise. */
 Test(dynamics, rotary_ode_accelerations_match_the_dae_mass_with_string_masses)
 {
   solved_model sm;
@@ -572,6 +573,22 @@ Test(dynamics, rotary_ode_accelerations_match_the_dae_mass_with_string_masses)
               "inertia forces up to %.3e N", worst, wi, fscale);
   cr_expect_gt(fscale, 1.0, "the state should carry inertia forces");
   cr_expect_lt(worst, 1e-9 * fscale, "translational residual %.3e N in row %d", worst, wi);
+  /* the kinetic energy with the pairs' coupling terms: 1/2 v.(M v) with M v
+   * the DAE's inertia rows at y' = [0, v] (its residual there less that at
+   * y' = 0), plus 1/2 J omega^2 */
+  double *r0 = malloc((size_t)d->n * sizeof *r0);
+  memset(yp, 0, (size_t)d->n * sizeof *yp);
+  cr_assert_eq(dae_residual(d, y, yp, 10.0, r0), 0);
+  for (int k = 0; k < nt; k++) yp[nq + k] = z[nq + k];
+  cr_assert_eq(dae_residual(d, y, yp, 10.0, r), 0);
+  double Eref = 0.0;
+  for (int i = 0; i < nq; i++)
+    if (s->is_trans[i]) Eref += 0.5 * z[o->zrow[i]] * (r[i] - r0[i]);
+  for (int k = 0; k < o->nr; k++) Eref += 0.5 * o->inertia[k] * z[nq + nt + k] * z[nq + nt + k];
+  const double E = ode_rotary_kinetic_energy(o, z);
+  cr_log_info("kinetic energy %.9e J, from the DAE's mass %.9e J", E, Eref);
+  cr_expect_lt(fabs(E - Eref), 1e-9 * Eref, "kinetic energy %.9e J against %.9e J", E, Eref);
+  free(r0);
   free(z); free(f); free(y); free(yp); free(r);
   dae_free(d);
   ode_rotary_free(o);

@@ -140,7 +140,6 @@ static int read_ice_geometry(mk_ctx *c, const config_setting_t *ice, const char 
     return mk_error(c, ss, mk_keypath(key, sizeof key, path, "shape"),
                     "must be \"radial\", \"crescent\" or \"D\" (got \"%s\")", shape);
   char why[256];
-  mk_keypath(key, sizeof key, path, name);
   if (ice_geometry(I->shape, d, t, sm != NULL, &I->geom, why, sizeof why) < 0)
     return mk_error(c, st ? st : sm, key, "%s", why);
   return 0;

@@ -138,17 +138,15 @@ static int read_line_top(mk_ctx *c, const config_setting_t *g, gallop_model *m, 
 static int read_span_ice_as_ice(mk_ctx *c, const config_setting_t *ice, const char *path,
                                 const gallop_model *m, line_span_spec *s)
 {
-  const config_setting_t *st = config_setting_get_member(ice, "thickness");
-  const config_setting_t *smx = config_setting_get_member(ice, "max_thickness");
-  const config_setting_t *sm = config_setting_get_member(ice, "mass");
   gallop_ice I;
   memset(&I, 0, sizeof I);
   if (model_ice_as_ice(c, ice, path, m->ice.conductor_diameter, m->ice.conductor_mass, &I) < 0) return -1;
-  if (!st && !smx && !sm) return 0;
+  if (I.shape == ICE_SHAPE_NONE && !I.mass_given) return 0;
   if (s->has_mass) {
+    const char *name = I.shape == ICE_SHAPE_NONE ? "mass"
+                       : config_setting_get_member(ice, "thickness") ? "thickness" : "max_thickness";
     char key[128];
-    return mk_error(c, st ? st : smx ? smx : sm, mk_keypath(key, sizeof key, path, st ? "thickness" :
-                    smx ? "max_thickness" : "mass"),
+    return mk_error(c, config_setting_get_member(ice, name), mk_keypath(key, sizeof key, path, name),
                     "the span's ice would add to its section.mass, which is already the iced mass: give one");
   }
   s->mass = m->ice.conductor_mass + I.mass;

@@ -53,7 +53,7 @@ void ode_rotary_free(gallop_ode *o)
 {
   if (!o) return;
   free(o->mass); free(o->inertia); free(o->qrot); free(o->zrow); free(o->zscale); free(o->zrow2);
-  free(o->zscale2); free(o->pair_mass);
+  free(o->zscale2);
   free(o->rot_node); free(o->qnode); free(o->rk); free(o->colptr); free(o->rowind);
   free(o->qd); free(o->F); free(o->K); free(o->C); free(o->w); free(o->Tinv); free(o->D);
   free(o);
@@ -140,7 +140,6 @@ static int mass_pairs(gallop_ode *o, char *err, size_t errlen)
     o->zscale2[a] = mab / det;
     o->zrow2[b] = o->zrow[a];
     o->zscale2[b] = mab / det;
-    o->pair_mass[k] = mab;
   }
   return 0;
 }
@@ -170,7 +169,6 @@ gallop_ode *ode_rotary_create(gallop_system *s, double rotary_inertia, char *err
   o->zscale = malloc((size_t)nq * sizeof *o->zscale);
   o->zrow2 = malloc((size_t)nq * sizeof *o->zrow2);
   o->zscale2 = malloc((size_t)nq * sizeof *o->zscale2);
-  o->pair_mass = malloc(((size_t)s->nmpair + 1) * sizeof *o->pair_mass);
   o->rot_node = malloc((size_t)nn * sizeof *o->rot_node);
   o->qnode = malloc((size_t)nq * sizeof *o->qnode);
   o->rk = malloc((size_t)nq * sizeof *o->rk);
@@ -184,7 +182,7 @@ gallop_ode *ode_rotary_create(gallop_system *s, double rotary_inertia, char *err
   o->D = malloc((size_t)9 * nn * sizeof *o->D);
   unsigned char *mark = calloc((size_t)n, 1);
   if (!o->mass || !o->inertia || !o->qrot || !o->zrow || !o->zscale || !o->zrow2 || !o->zscale2 ||
-      !o->pair_mass || !o->rot_node || !o->qnode ||
+      !o->rot_node || !o->qnode ||
       !o->rk || !o->colptr || !o->qd || !o->F || !o->K || !o->C || !o->w || !o->Tinv || !o->D || !mark) {
     snprintf(err, errlen, "out of memory");
     free(mark); ode_rotary_free(o);
@@ -330,7 +328,7 @@ double ode_rotary_kinetic_energy(const gallop_ode *o, const double *z)
   for (int k = 0; k < o->nt; k++) e += 0.5 * o->mass[k] * z[o->nq + k] * z[o->nq + k];
   const gallop_system *s = o->sys;
   for (int k = 0; k < s->nmpair; k++)   /* m_ab v_a v_b: twice the half of the symmetric pair */
-    e += o->pair_mass[k] * z[o->zrow[s->mpair[2 * k]]] * z[o->zrow[s->mpair[2 * k + 1]]];
+    e += s->mpair_mass[k] * z[o->zrow[s->mpair[2 * k]]] * z[o->zrow[s->mpair[2 * k + 1]]];
   for (int r = 0; r < o->nr; r++) {
     const double w = z[o->nq + o->nt + r];
     e += 0.5 * o->inertia[r] * w * w;

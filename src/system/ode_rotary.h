@@ -59,7 +59,6 @@ typedef struct {
                                minus the diagonal entry of its inverse mass)  */
   int *zrow2;               /* nq: the second v row a pair's force row feeds, or -1 */
   double *zscale2;          /* nq: minus the off-diagonal entry of the pair's inverse */
-  double *pair_mass;        /* nmpair: the coupling masses m_ab, kg            */
   int *rot_node;            /* nnodes: first q index of the node's theta, or -1 */
   int *qnode;               /* nq: node of each q DOF                           */
   int *rk;                  /* nq: index in omega of a rotational DOF, or -1    */
