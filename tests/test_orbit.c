@@ -89,6 +89,53 @@ Test(orbit, monodromy_against_central_differences, .timeout = 120)
   model_free(m);
 }
 
+/* The one-solve linear corrector (the default, sens_linear_nls.h) and IDAS's
+ * Newton iteration solve the same variational equations to their
+ * tolerances: the same M to within what the tolerances allow.  (A corrector
+ * that kept an old matrix would be off by O(1): the central-difference test
+ * above catches it, this one says the two correctors agree.) */
+Test(orbit, one_solve_corrector_equals_idas_newton, .timeout = 120)
+{
+  gallop_model *m = orbit_test_den_hartog("den_hartog.csv");
+  orbit_options o;
+  orbit_options_default(&o);
+  o.rtol = 1e-10;
+  o.atol = 1e-12;
+  char err[1024];
+  orbit_ctx *c = orbit_test_ctx(m, &o);
+  const double W = 11.5;
+  const int nd = c->nd;
+  double *x = malloc(nd * sizeof *x), *xT = malloc(nd * sizeof *xT), *xW = malloc(nd * sizeof *xW), T;
+  double *M[2], *xWs[2];
+  char name[64];
+  cr_assert_eq(orbit_start_mode(c, W, NULL, 0.1, x, &T, name, sizeof name, err, sizeof err), 0, "%s", err);
+  for (int k = 0; k < 2; k++) {
+    c->o.sens_corrector = k ? ORBIT_SENS_NEWTON : ORBIT_SENS_LINEAR;
+    M[k] = malloc((size_t)nd * nd * sizeof *M[k]);
+    xWs[k] = malloc(nd * sizeof *xWs[k]);
+    cr_assert_eq(orbit_flow(c, x, T, W, xT, NULL, NULL, M[k], xWs[k], err, sizeof err), 0, "%s", err);
+  }
+  double Mmax = 0.0, diff = 0.0, wmax = 0.0, wdiff = 0.0;
+  for (int j = 0; j < nd; j++)
+    for (int i = 0; i < nd; i++) {
+      const double f = c->scale[j] / c->scale[i];
+      Mmax = fmax(Mmax, fabs(M[0][(size_t)j * nd + i] * f));
+      diff = fmax(diff, fabs((M[0][(size_t)j * nd + i] - M[1][(size_t)j * nd + i]) * f));
+    }
+  for (int i = 0; i < nd; i++) {
+    wmax = fmax(wmax, fabs(xWs[0][i] / c->scale[i]));
+    wdiff = fmax(wdiff, fabs((xWs[0][i] - xWs[1][i]) / c->scale[i]));
+  }
+  cr_log_info("one-solve against IDAS's Newton: M %.3g, d phi / dW %.3g of the largest entry", diff / Mmax,
+              wdiff / wmax);
+  cr_assert(diff / Mmax < 1e-7, "M of the two correctors: %.3g", diff / Mmax);
+  cr_assert(wdiff / wmax < 1e-7, "d phi / dW of the two correctors: %.3g", wdiff / wmax);
+  for (int k = 0; k < 2; k++) { free(M[k]); free(xWs[k]); }
+  free(x); free(xT); free(xW);
+  orbit_free(c);
+  model_free(m);
+}
+
 typedef struct {
   const orbit_ctx *c;
   double *y;

@@ -43,7 +43,7 @@
 #include "io/out_run.h"
 
 typedef struct {
-  const char *out, *mult, *perturb, *envelope, *vtk, *from_run, *state_out, *newton;
+  const char *out, *mult, *perturb, *envelope, *vtk, *from_run, *state_out, *newton, *sens_corrector;
   double W, period_guess;
   int sens_errcon, mult_count, segments;
   orbit_options o;
@@ -82,6 +82,9 @@ static const cli_option orbit_opts[] = {
     "1000), for orbits single shooting cannot converge (docs/orbits.md)" },
   { "--sens-errcon", NULL, CLI_FLAG, offsetof(orbit_args, sens_errcon), 0,
     "include the sensitivities in IDAS' error test (docs/orbits.md)" },
+  { "--sens-corrector", "linear|newton", CLI_STRING, offsetof(orbit_args, sens_corrector), 0,
+    "the sensitivities' corrector at each step: linear (default), one fresh matrix\n"
+    "and one solve; newton, IDAS's Newton iteration on an older matrix (docs/orbits.md)" },
   { "--newton", "dense|krylov|picard|auto", CLI_STRING, offsetof(orbit_args, newton), 0,
     "shooting Jacobian: dense M from nd sensitivities, matrix-free GMRES with one\n"
     "sensitivity per product, or Newton-Picard on the dominant subspace of M (auto:\n"
@@ -108,6 +111,14 @@ static int orbit_parse(int argc, char **argv, orbit_args *a, const char **model)
   const int rc = cli_parse(&cli_cmd_orbit, argc, argv, a, model);
   if (rc) return rc;
   if (a->sens_errcon) a->o.sens_errcon = 1;
+  if (a->sens_corrector) {
+    if (!strcmp(a->sens_corrector, "linear")) a->o.sens_corrector = ORBIT_SENS_LINEAR;
+    else if (!strcmp(a->sens_corrector, "newton")) a->o.sens_corrector = ORBIT_SENS_NEWTON;
+    else {
+      fprintf(stderr, "gallop orbit: --sens-corrector must be linear or newton (got '%s')\n", a->sens_corrector);
+      return 2;
+    }
+  }
   if (a->newton) {
     static const char *const names[] = { "dense", "krylov", "auto", "picard" };
     int k = 0;
@@ -172,8 +183,9 @@ static void orbit_print_setup(const orbit_args *a, const orbit_ctx *c)
     printf("unknowns = %ld (differential state at %d points) + period\n", (long)a->segments * c->nd, a->segments);
   } else
     printf("unknowns = %d (differential state on the section) + period\n", c->nd);
-  printf("integrator = IDAS, rtol %.3g, atol %.3g, staggered sensitivities%s\n", a->o.rtol, a->o.atol,
-         a->o.sens_errcon ? " in the error test" : " (not in the error test)");
+  printf("integrator = IDAS, rtol %.3g, atol %.3g, staggered sensitivities%s, %s corrector\n", a->o.rtol, a->o.atol,
+         a->o.sens_errcon ? " in the error test" : " (not in the error test)",
+         a->o.sens_corrector == ORBIT_SENS_NEWTON ? "IDAS's Newton" : "one-solve linear");
   if (a->segments <= 1 && !orbit_newton_is_krylov(c))
     printf("jac_tol = %g (the Newton Jacobian's flow at %g rtol, %g atol)\n", a->o.jac_tol, a->o.jac_tol * a->o.rtol,
            a->o.jac_tol * a->o.atol);

@@ -9,6 +9,7 @@
  * with A and B assembled once per call for all the sensitivities.
  */
 #include "analysis/orbits/orbit_flow.h"
+#include "analysis/orbits/sens_linear_nls.h"
 
 #include <idas/idas.h>
 #include <math.h>
@@ -18,6 +19,7 @@
 #include <string.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_klu.h>
+#include <sunnonlinsol/sunnonlinsol_newton.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 #include <time.h>
 
@@ -34,6 +36,7 @@ void orbit_options_default(orbit_options *o)
   o->samples = 512;
   o->t_max = 3000.0;
   o->sens_errcon = 0;
+  o->sens_corrector = ORBIT_SENS_LINEAR;
   o->newton = ORBIT_NEWTON_DENSE;   /* sol.M for every caller; gallop orbit: auto */
   o->settle_tol = 0.0;
   o->jac_tol = 100.0;
@@ -345,6 +348,7 @@ typedef struct {
   N_Vector y, yp, id, *yS, *ypS;
   SUNMatrix J;
   SUNLinearSolver LS;
+  SUNNonlinearSolver NLSS;  /* the sensitivities' one-solve corrector, or NULL: IDAS's Newton */
   double *atolS;
   int Ns, rc;
   const char *what;
@@ -419,6 +423,11 @@ static int flow_sens_setup(flow_run *fr, orbit_ctx *c, flow_data *fd, int nv, co
   STEP(IDASensInit(mem, Ns, IDA_STAGGERED, flow_res_sens, fr->yS, fr->ypS), "IDASensInit");
   STEP(IDASensSStolerances(mem, rtol, fr->atolS), "IDASensSStolerances");
   STEP(IDASetSensErrCon(mem, c->o.sens_errcon ? SUNTRUE : SUNFALSE), "IDASetSensErrCon");
+  if (c->o.sens_corrector == ORBIT_SENS_LINEAR) {
+    fr->NLSS = sens_linear_nls_new(fr->ctx);
+    if (!fr->NLSS) return 1;
+    STEP(IDASetNonlinearSolverSensStg(mem, fr->NLSS), "IDASetNonlinearSolverSensStg");
+  }
   fr->what = "consistent sensitivity start";
   fr->rc = 0;
   if (sens_start(c, fd, N_VGetArrayPointer(fr->y), N_VGetArrayPointer(fr->yp), Ns, V, fr->yS, fr->ypS)) return 1;
@@ -473,6 +482,7 @@ static void flow_release(flow_run *fr, flow_data *fd)
 {
   if (fr->mem) IDAFree(&fr->mem);
   if (fr->LS) SUNLinSolFree(fr->LS);
+  if (fr->NLSS) SUNNonlinSolFree(fr->NLSS);
   if (fr->J) SUNMatDestroy(fr->J);
   if (fr->yS) N_VDestroyVectorArray(fr->yS, fr->Ns);
   if (fr->ypS) N_VDestroyVectorArray(fr->ypS, fr->Ns);

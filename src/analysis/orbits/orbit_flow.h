@@ -39,6 +39,9 @@ typedef struct {
   double t_max;             /* settling start: time limit, s (3000, as sweep)    */
   int sens_errcon;          /* 1: the sensitivities in IDAS's error test (0: the
                                steps are the state's; see docs/orbits.md)       */
+  int sens_corrector;       /* ORBIT_SENS_LINEAR (default): one fresh set-up and
+                               one solve per step (sens_linear_nls.h);
+                               ORBIT_SENS_NEWTON: IDAS's Newton iteration    */
   int newton;               /* ORBIT_NEWTON_*: the shooting Jacobian (dense: the
                                branch needs M; `gallop orbit` defaults to auto) */
   double settle_tol;        /* settling start: the cycle detector's relative
@@ -72,6 +75,9 @@ typedef struct {
   int (*on_settle)(void);
   void *observer_ctx;
 } orbit_options;
+
+/* The sensitivities' corrector (orbit_options.sens_corrector). */
+enum { ORBIT_SENS_LINEAR = 0, ORBIT_SENS_NEWTON = 1 };
 
 /* The Newton linear solver of orbit_solve (orbit_krylov.h; docs/orbits.md):
  * dense: M from nd sensitivities per Jacobian, KLU on the bordered matrix;
