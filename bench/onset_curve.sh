@@ -4,10 +4,11 @@
 # each measured as the CPU time of one process tree (user + system, GNU
 # time), all in one run, on one core (the studies with --jobs 1):
 #   map        the onset map, 4 eccentricities x 0-360 deg:
-#              models/studies/onset_map_S3.cfg (288 sampled cases) against
+#              models/studies/onset_map_S3.cfg (288 sampled cases) with the
+#              dense pencil (issue 24's baseline) against
 #              models/studies/onset_map_S3_curves.cfg (4 curve cases), and
-#              the sampled study again with the Arnoldi eigensolver the
-#              curves use (like with like)
+#              the sampled study as written, with the Arnoldi eigensolver
+#              the curves use (like with like; make paper runs this one)
 #   worst      the worst ice angle of S3 (e = 1.68 mm) over -90:90 deg:
 #              `gallop onset --worst-ice-angle` (NLopt GN_DIRECT_L, then
 #              LN_BOBYQA) against the lowest onset of `gallop onset --curve
@@ -41,16 +42,18 @@ study_abs models/studies/onset_map_S3_curves.cfg "$tmp/curves.cfg"
 cpu map_curves "$GALLOP" study "$tmp/curves.cfg" --out "$tmp/curves.csv" --jobs 1
 c_curves=$cpu
 if [ "$SAMPLED" = 1 ]; then
-  study_abs models/studies/onset_map_S3.cfg "$tmp/sampled.cfg"
+  # the study file takes Arnoldi (as make paper does since stop 30);
+  # map_sampled is the same study with the dense pencil, issue 24's baseline
+  study_abs models/studies/onset_map_S3.cfg "$tmp/sampled_arnoldi.cfg"
+  sed -e 's#eigensolver = "arnoldi";#eigensolver = "dense";#' "$tmp/sampled_arnoldi.cfg" > "$tmp/sampled.cfg"
+  grep -q 'eigensolver = "dense"' "$tmp/sampled.cfg" || { echo "bench: could not set the eigensolver" >&2; exit 1; }
   cpu map_sampled "$GALLOP" study "$tmp/sampled.cfg" --out "$tmp/sampled.csv" --jobs 1
   c_sampled=$cpu
-  sed -e 's#options  = { wind_range = "0:30:0.5"; quiet = true; }#options  = { wind_range = "0:30:0.5"; quiet = true; eigensolver = "arnoldi"; }#' \
-    "$tmp/sampled.cfg" > "$tmp/sampled_arnoldi.cfg"
-  grep -q 'eigensolver = "arnoldi"' "$tmp/sampled_arnoldi.cfg" || { echo "bench: could not set the eigensolver" >&2; exit 1; }
   cpu map_sampled_arnoldi "$GALLOP" study "$tmp/sampled_arnoldi.cfg" --out "$tmp/sampled_arnoldi.csv" --jobs 1
   c_sampled_a=$cpu
-  row map_speedup "$(echo "$c_sampled / $c_curves" | bc -l | xargs printf '%.1f')" "x (sampled study as in make paper / curves)"
-  row map_speedup_same_eigensolver "$(echo "$c_sampled_a / $c_curves" | bc -l | xargs printf '%.1f')" "x (both Arnoldi)"
+  row map_speedup "$(echo "$c_sampled / $c_curves" | bc -l | xargs printf '%.1f')" "x (sampled study with the dense pencil / curves)"
+  row map_speedup_same_eigensolver "$(echo "$c_sampled_a / $c_curves" | bc -l | xargs printf '%.1f')" "x (both Arnoldi; the sampled study as in make paper)"
+  row map_sampled_same_rows "$(cmp -s <(cut -d, -f1-9 "$tmp/sampled.csv" | sort) <(cut -d, -f1-9 "$tmp/sampled_arnoldi.csv" | sort) && echo yes || echo no)" "(dense and Arnoldi: the same rows but the times)"
   row map_sampled_cases "$(grep -c ',ok,' "$tmp/sampled.csv" || true)" cases
 fi
 row map_curve_rows "$(awk -F, 'NR > 1 { n += $9 } END { print n }' "$tmp/curves.csv")" rows
