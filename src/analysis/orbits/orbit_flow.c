@@ -160,7 +160,16 @@ typedef struct {
   int nb;                   /* B's nonzero entries at the last assembly ...     */
   sunindextype *bpos;       /* ... their positions in the pattern (nnz)         */
   int *bcol;                /* ... and columns (nnz)                            */
+  /* the one-solve corrector's solve of all sensitivities (flow_solve_all) */
+  N_Vector *rS;             /* the residuals the sensitivity residual last wrote */
+  int nrs;                  /* ... how many                                      */
+  SUNLinearSolver LS;       /* IDAS's KLU solver, set up at the step             */
+  double *kbuf;             /* n x FLOW_SOLVE_BLOCK right-hand sides              */
 } flow_data;
+
+/* Right-hand sides per KLU solve: KLU makes four at a time, the block keeps
+ * them in cache. */
+#define FLOW_SOLVE_BLOCK 16
 
 static int flow_res(realtype t, N_Vector yy, N_Vector yp, N_Vector rr, void *ud)
 {
@@ -223,6 +232,8 @@ static int flow_res_sens(int Ns, realtype t, N_Vector yy, N_Vector yp, N_Vector 
         for (sunindextype p = d->colptr[col]; p < d->colptr[col + 1]; p++)
           if (c->B[p] != 0.0) { f->bpos[f->nb] = p; f->bcol[f->nb++] = col; }
   }
+  f->rS = rS;
+  f->nrs = Ns;
   for (int j = 0; j < Ns; j++) {
     double *r = N_VGetArrayPointer(rS[j]);
     if (j >= f->nsx) memcpy(r, c->FW, (size_t)d->n * sizeof *r);
@@ -268,6 +279,32 @@ static int flow_res_sens(int Ns, realtype t, N_Vector yy, N_Vector yp, N_Vector 
     const double *sp = N_VGetArrayPointer(ypS[j]);
     double *r = N_VGetArrayPointer(rS[j]);
     for (int k = 0; k < f->nb; k++) r[d->rowind[f->bpos[k]]] += c->B[f->bpos[k]] * sp[f->bcol[k]];
+  }
+  return 0;
+}
+
+/* sens_solve_all_fn: x_j = -(A + cj B)^-1 r_j in place for the residuals
+ * flow_res_sens last wrote, FLOW_SOLVE_BLOCK right-hand sides per KLU solve
+ * on the factors IDAS's KLU solver holds.  The same arithmetic as IDAS's
+ * solve of one vector (its cj scaling is 1 after a set-up at the step),
+ * with a pass over the factors per block instead of per vector. */
+static int flow_solve_all(void *data)
+{
+  flow_data *f = data;
+  const int n = f->c->n;
+  sun_klu_symbolic *sym = SUNLinSol_KLUGetSymbolic(f->LS);
+  sun_klu_numeric *num = SUNLinSol_KLUGetNumeric(f->LS);
+  sun_klu_common *com = SUNLinSol_KLUGetCommon(f->LS);
+  if (!sym || !num || !com || !f->kbuf) return 1;
+  for (int j0 = 0; j0 < f->nrs; j0 += FLOW_SOLVE_BLOCK) {
+    const int m = f->nrs - j0 < FLOW_SOLVE_BLOCK ? f->nrs - j0 : FLOW_SOLVE_BLOCK;
+    for (int j = 0; j < m; j++) {
+      const double *r = N_VGetArrayPointer(f->rS[j0 + j]);
+      double *b = f->kbuf + (size_t)j * n;
+      for (int i = 0; i < n; i++) b[i] = -r[i];
+    }
+    if (!klu_l_solve(sym, num, n, m, f->kbuf, com)) return 1;
+    for (int j = 0; j < m; j++) memcpy(N_VGetArrayPointer(f->rS[j0 + j]), f->kbuf + (size_t)j * n, (size_t)n * sizeof(double));
   }
   return 0;
 }
@@ -424,7 +461,9 @@ static int flow_sens_setup(flow_run *fr, orbit_ctx *c, flow_data *fd, int nv, co
   STEP(IDASensSStolerances(mem, rtol, fr->atolS), "IDASensSStolerances");
   STEP(IDASetSensErrCon(mem, c->o.sens_errcon ? SUNTRUE : SUNFALSE), "IDASetSensErrCon");
   if (c->o.sens_corrector == ORBIT_SENS_LINEAR) {
-    fr->NLSS = sens_linear_nls_new(fr->ctx);
+    fd->LS = fr->LS;
+    fd->kbuf = malloc((size_t)n * FLOW_SOLVE_BLOCK * sizeof *fd->kbuf);
+    fr->NLSS = sens_linear_nls_new(fr->ctx, fd->kbuf ? flow_solve_all : NULL, fd);
     if (!fr->NLSS) return 1;
     STEP(IDASetNonlinearSolverSensStg(mem, fr->NLSS), "IDASetNonlinearSolverSensStg");
   }
@@ -494,6 +533,7 @@ static void flow_release(flow_run *fr, flow_data *fd)
   free(fd->yc);
   free(fd->bpos);
   free(fd->bcol);
+  free(fd->kbuf);
 }
 
 /* The flow's wall and CPU seconds into the kind it is of, and the progress
@@ -517,7 +557,7 @@ int orbit_flow_sens(orbit_ctx *c, const double *x0, double T, double W, double *
 {
   const double rtol = tolf * c->o.rtol, atol = tolf * c->o.atol;
   const double w0 = dyn_clock(), cpu0 = (double)clock() / CLOCKS_PER_SEC;
-  flow_data fd = { c, W, nv, 0, "", 0, NULL, NULL, -1, NULL, NULL };
+  flow_data fd = { .c = c, .W = W, .nsx = nv, .nb = -1 };
   flow_run fr;
   memset(&fr, 0, sizeof fr);
   fr.Ns = MV ? nv + (xW ? 1 : 0) : 0;

@@ -8,6 +8,8 @@ typedef struct {
   SUNNonlinSolSysFn sys;
   SUNNonlinSolLSetupFn lsetup;
   SUNNonlinSolLSolveFn lsolve;
+  sens_solve_all_fn solve_all;  /* or NULL: lsolve */
+  void *solve_data;
   N_Vector delta;               /* the correction's work vector (IDAS's sensitivity wrapper) */
   long iters, fails;
 } linear_nls;
@@ -50,8 +52,12 @@ static int lnls_solve(SUNNonlinearSolver S, N_Vector y0, N_Vector ycor, N_Vector
     if ((rc = c->lsetup(SUNFALSE, &jcur, mem))) return lnls_code(c, rc);
   }
   if ((rc = c->sys(ycor, c->delta, mem))) return lnls_code(c, rc);
-  N_VScale(-1.0, c->delta, c->delta);
-  if (c->lsolve && (rc = c->lsolve(c->delta, mem))) return lnls_code(c, rc);
+  if (c->solve_all) {
+    if (c->solve_all(c->solve_data)) return lnls_code(c, 1);
+  } else {
+    N_VScale(-1.0, c->delta, c->delta);
+    if (c->lsolve && (rc = c->lsolve(c->delta, mem))) return lnls_code(c, rc);
+  }
   N_VLinearSum(1.0, ycor, 1.0, c->delta, ycor);
   c->iters++;
   return SUN_NLS_SUCCESS;
@@ -120,7 +126,7 @@ static int lnls_num_fails(SUNNonlinearSolver S, long *n)
   return SUN_NLS_SUCCESS;
 }
 
-SUNNonlinearSolver sens_linear_nls_new(SUNContext ctx)
+SUNNonlinearSolver sens_linear_nls_new(SUNContext ctx, sens_solve_all_fn solve_all, void *solve_data)
 {
   SUNNonlinearSolver S = SUNNonlinSolNewEmpty(ctx);
   if (!S) return NULL;
@@ -129,6 +135,8 @@ SUNNonlinearSolver sens_linear_nls_new(SUNContext ctx)
     SUNNonlinSolFreeEmpty(S);
     return NULL;
   }
+  LNLS(S)->solve_all = solve_all;
+  LNLS(S)->solve_data = solve_data;
   S->ops->gettype = lnls_type;
   S->ops->initialize = lnls_initialize;
   S->ops->solve = lnls_solve;

@@ -18,8 +18,16 @@
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_nonlinearsolver.h>
 
-/* The solver, for IDASetNonlinearSolverSensStg; NULL without memory.  The
- * caller frees it with SUNNonlinSolFree after IDAFree. */
-SUNNonlinearSolver sens_linear_nls_new(SUNContext ctx);
+/* A solve of every sensitivity at once, in place of IDAS's one vector at a
+ * time: it overwrites each residual r_j that the sensitivity residual
+ * function last wrote with the solution x_j of (A + cj B) x_j = -r_j, on
+ * the matrix IDAS's linear solver has just set up.  0, or nonzero on a
+ * failure (recoverable). */
+typedef int (*sens_solve_all_fn)(void *data);
+
+/* The solver, for IDASetNonlinearSolverSensStg; NULL without memory.
+ * solve_all may be NULL (IDAS's linear solve, one sensitivity at a time).
+ * The caller frees it with SUNNonlinSolFree after IDAFree. */
+SUNNonlinearSolver sens_linear_nls_new(SUNContext ctx, sens_solve_all_fn solve_all, void *solve_data);
 
 #endif
