@@ -82,9 +82,10 @@ static const cli_option orbit_opts[] = {
     "1000), for orbits single shooting cannot converge (docs/orbits.md)" },
   { "--sens-errcon", NULL, CLI_FLAG, offsetof(orbit_args, sens_errcon), 0,
     "include the sensitivities in IDAS' error test (docs/orbits.md)" },
-  { "--sens-corrector", "linear|newton", CLI_STRING, offsetof(orbit_args, sens_corrector), 0,
-    "the sensitivities' corrector at each step: linear (default), one fresh matrix\n"
-    "and one solve; newton, IDAS's Newton iteration on an older matrix (docs/orbits.md)" },
+  { "--sens-corrector", "auto|linear|newton", CLI_STRING, offsetof(orbit_args, sens_corrector), 0,
+    "the sensitivities' corrector at each step: linear, one fresh matrix and one\n"
+    "solve; newton, IDAS's Newton iteration on an older matrix; auto (default):\n"
+    "linear for flows of 4 sensitivities or more (docs/orbits.md)" },
   { "--newton", "dense|krylov|picard|auto", CLI_STRING, offsetof(orbit_args, newton), 0,
     "shooting Jacobian: dense M from nd sensitivities, matrix-free GMRES with one\n"
     "sensitivity per product, or Newton-Picard on the dominant subspace of M (auto:\n"
@@ -112,10 +113,12 @@ static int orbit_parse(int argc, char **argv, orbit_args *a, const char **model)
   if (rc) return rc;
   if (a->sens_errcon) a->o.sens_errcon = 1;
   if (a->sens_corrector) {
-    if (!strcmp(a->sens_corrector, "linear")) a->o.sens_corrector = ORBIT_SENS_LINEAR;
+    if (!strcmp(a->sens_corrector, "auto")) a->o.sens_corrector = ORBIT_SENS_AUTO;
+    else if (!strcmp(a->sens_corrector, "linear")) a->o.sens_corrector = ORBIT_SENS_LINEAR;
     else if (!strcmp(a->sens_corrector, "newton")) a->o.sens_corrector = ORBIT_SENS_NEWTON;
     else {
-      fprintf(stderr, "gallop orbit: --sens-corrector must be linear or newton (got '%s')\n", a->sens_corrector);
+      fprintf(stderr, "gallop orbit: --sens-corrector must be auto, linear or newton (got '%s')\n",
+              a->sens_corrector);
       return 2;
     }
   }
@@ -183,9 +186,11 @@ static void orbit_print_setup(const orbit_args *a, const orbit_ctx *c)
     printf("unknowns = %ld (differential state at %d points) + period\n", (long)a->segments * c->nd, a->segments);
   } else
     printf("unknowns = %d (differential state on the section) + period\n", c->nd);
-  printf("integrator = IDAS, rtol %.3g, atol %.3g, staggered sensitivities%s, %s corrector\n", a->o.rtol, a->o.atol,
+  printf("integrator = IDAS, rtol %.3g, atol %.3g, staggered sensitivities%s, %s\n", a->o.rtol, a->o.atol,
          a->o.sens_errcon ? " in the error test" : " (not in the error test)",
-         a->o.sens_corrector == ORBIT_SENS_NEWTON ? "IDAS's Newton" : "one-solve linear");
+         a->o.sens_corrector == ORBIT_SENS_NEWTON   ? "IDAS's Newton corrector"
+         : a->o.sens_corrector == ORBIT_SENS_LINEAR ? "one-solve linear corrector"
+                                                    : "one-solve linear corrector from 4 sensitivities");
   if (a->segments <= 1 && !orbit_newton_is_krylov(c))
     printf("jac_tol = %g (the Newton Jacobian's flow at %g rtol, %g atol)\n", a->o.jac_tol, a->o.jac_tol * a->o.rtol,
            a->o.jac_tol * a->o.atol);

@@ -36,7 +36,7 @@ void orbit_options_default(orbit_options *o)
   o->samples = 512;
   o->t_max = 3000.0;
   o->sens_errcon = 0;
-  o->sens_corrector = ORBIT_SENS_LINEAR;
+  o->sens_corrector = ORBIT_SENS_AUTO;
   o->newton = ORBIT_NEWTON_DENSE;   /* sol.M for every caller; gallop orbit: auto */
   o->settle_tol = 0.0;
   o->jac_tol = 100.0;
@@ -157,9 +157,17 @@ typedef struct {
   char msg[256];            /* IDAS's last error message                        */
   int cached;               /* c->A, B (, FW) hold the Jacobians at (yc, ypc)    */
   double *yc, *ypc;         /* n each                                           */
-  int nb;                   /* B's nonzero entries at the last assembly ...     */
-  sunindextype *bpos;       /* ... their positions in the pattern (nnz)         */
-  int *bcol;                /* ... and columns (nnz)                            */
+  /* A and B by rows for the products (flow_products): A's pattern and
+   * values, B's nonzero entries (the identity of q' = v and the lumped
+   * masses: a few of the shared pattern), copied at each assembly */
+  sunindextype *rowptr;     /* n + 1: A's rows                                   */
+  sunindextype *colind;     /* nnz                                               */
+  sunindextype *csc_of;     /* nnz: the CSC position of each of A's CSR entries  */
+  double *acsr;             /* nnz                                               */
+  sunindextype *browptr;    /* n + 1: B's nonzero entries by row ...             */
+  sunindextype *bcolind;    /* nnz (at most)                                     */
+  double *bcsr;             /* nnz (at most)                                     */
+  double *sbuf;             /* 2 n x FLOW_PRODUCT_BLOCK: a block of s, then s'   */
   /* the one-solve corrector's solve of all sensitivities (flow_solve_all) */
   N_Vector *rS;             /* the residuals the sensitivity residual last wrote */
   int nrs;                  /* ... how many                                      */
@@ -170,6 +178,8 @@ typedef struct {
 /* Right-hand sides per KLU solve: KLU makes four at a time, the block keeps
  * them in cache. */
 #define FLOW_SOLVE_BLOCK 16
+/* Sensitivities per pass over A's rows in flow_products. */
+#define FLOW_PRODUCT_BLOCK 8
 
 static int flow_res(realtype t, N_Vector yy, N_Vector yp, N_Vector rr, void *ud)
 {
@@ -195,6 +205,117 @@ static int flow_jac(realtype t, realtype cj, N_Vector yy, N_Vector yp, N_Vector 
   return rc ? 1 : 0;
 }
 
+/* A by rows: the pattern's CSR structure and where each entry sits in the
+ * CSC arrays, and room for B's rows (once per flow).  0, or 1 without
+ * memory (then flow_res_sens takes the column loop). */
+static int flow_rows_setup(flow_data *f)
+{
+  const gallop_dae *d = f->c->d;
+  const int n = d->n;
+  const sunindextype nnz = d->nnz;
+  f->rowptr = calloc((size_t)n + 1, sizeof *f->rowptr);
+  f->colind = malloc((size_t)nnz * sizeof *f->colind);
+  f->csc_of = malloc((size_t)nnz * sizeof *f->csc_of);
+  f->acsr = malloc((size_t)nnz * sizeof *f->acsr);
+  f->browptr = calloc((size_t)n + 1, sizeof *f->browptr);
+  f->bcolind = malloc((size_t)nnz * sizeof *f->bcolind);
+  f->bcsr = malloc((size_t)nnz * sizeof *f->bcsr);
+  f->sbuf = calloc(2 * (size_t)n * FLOW_PRODUCT_BLOCK, sizeof *f->sbuf);
+  sunindextype *next = malloc((size_t)n * sizeof *next);
+  if (!f->rowptr || !f->colind || !f->csc_of || !f->acsr || !f->browptr || !f->bcolind || !f->bcsr || !f->sbuf ||
+      !next) {
+    free(next);
+    return 1;
+  }
+  for (sunindextype p = 0; p < nnz; p++) f->rowptr[d->rowind[p] + 1]++;
+  for (int i = 0; i < n; i++) f->rowptr[i + 1] += f->rowptr[i];
+  memcpy(next, f->rowptr, (size_t)n * sizeof *next);
+  for (int col = 0; col < n; col++)
+    for (sunindextype p = d->colptr[col]; p < d->colptr[col + 1]; p++) {
+      const sunindextype q = next[d->rowind[p]]++;
+      f->colind[q] = col;
+      f->csc_of[q] = p;
+    }
+  free(next);
+  return 0;
+}
+
+/* A's values in row order, and B's nonzero entries by row (their columns
+ * offset by n: they multiply s', the second half of the block buffer),
+ * after an assembly. */
+static void flow_rows_fill(flow_data *f)
+{
+  const gallop_dae *d = f->c->d;
+  const double *A = f->c->A, *Bv = f->c->B;
+  const int n = d->n;
+  for (sunindextype q = 0; q < d->nnz; q++) f->acsr[q] = A[f->csc_of[q]];
+  f->browptr[0] = 0;
+  for (int i = 0; i < n; i++) {
+    sunindextype k = f->browptr[i];
+    for (sunindextype q = f->rowptr[i]; q < f->rowptr[i + 1]; q++) {
+      const double b = Bv[f->csc_of[q]];
+      if (b != 0.0) { f->bcolind[k] = n + f->colind[q]; f->bcsr[k++] = b; }
+    }
+    f->browptr[i + 1] = k;
+  }
+}
+
+/* r_j = base_j + A s_j + B s_j' for all j, FLOW_PRODUCT_BLOCK at a time: the
+ * block's s_j and s_j' interleaved (entry col of each side by side), then
+ * one pass over the rows, each entry of A and B read once for the block and
+ * its products summed in registers; base_j is 0, or dR/dW for j >= nsx.
+ * Within a row the terms are added in the order of the columns, as the
+ * column loop of flow_res_sens adds them. */
+static void flow_product_one(const flow_data *f, const double *s, const double *sp, const double *base, double *r)
+{
+  const int n = f->c->d->n;
+  for (int i = 0; i < n; i++) {
+    double acc = 0.0;
+    for (sunindextype q = f->rowptr[i]; q < f->rowptr[i + 1]; q++) acc += f->acsr[q] * s[f->colind[q]];
+    for (sunindextype q = f->browptr[i]; q < f->browptr[i + 1]; q++) acc += f->bcsr[q] * sp[f->bcolind[q] - n];
+    r[i] = (base ? base[i] : 0.0) + acc;
+  }
+}
+
+static void flow_products(flow_data *f, int Ns, N_Vector *yS, N_Vector *ypS, N_Vector *rS)
+{
+  const gallop_dae *d = f->c->d;
+  const int n = d->n, B = FLOW_PRODUCT_BLOCK;
+  const double *FW = f->c->FW;
+  double *sb = f->sbuf;
+  for (int j0 = 0; j0 < Ns; j0 += B) {
+    const int m = Ns - j0 < B ? Ns - j0 : B;
+    if (m < 3) {   /* a block pass costs about three single ones */
+      for (int j = j0; j < Ns; j++)
+        flow_product_one(f, N_VGetArrayPointer(yS[j]), N_VGetArrayPointer(ypS[j]), j >= f->nsx ? FW : NULL,
+                         N_VGetArrayPointer(rS[j]));
+      break;
+    }
+    for (int k = 0; k < B; k++) {
+      const double *s = k < m ? N_VGetArrayPointer(yS[j0 + k]) : NULL;
+      const double *sp = k < m ? N_VGetArrayPointer(ypS[j0 + k]) : NULL;
+      for (int col = 0; col < n; col++) {
+        sb[(size_t)col * B + k] = s ? s[col] : 0.0;
+        sb[(size_t)(n + col) * B + k] = sp ? sp[col] : 0.0;
+      }
+    }
+    double *r[FLOW_PRODUCT_BLOCK];
+    for (int k = 0; k < m; k++) r[k] = N_VGetArrayPointer(rS[j0 + k]);
+    for (int i = 0; i < n; i++) {
+      double acc[FLOW_PRODUCT_BLOCK] = { 0.0 };
+      for (sunindextype q = f->rowptr[i]; q < f->rowptr[i + 1]; q++) {
+        const double v = f->acsr[q], *x = sb + (size_t)f->colind[q] * B;
+        for (int k = 0; k < B; k++) acc[k] += v * x[k];
+      }
+      for (sunindextype q = f->browptr[i]; q < f->browptr[i + 1]; q++) {
+        const double v = f->bcsr[q], *x = sb + (size_t)f->bcolind[q] * B;
+        for (int k = 0; k < B; k++) acc[k] += v * x[k];
+      }
+      for (int k = 0; k < m; k++) r[k][i] = (j0 + k >= f->nsx ? FW[i] : 0.0) + acc[k];
+    }
+  }
+}
+
 /* r_j = A s_j + B s_j' (+ dR/dW for j >= nsx). */
 static int flow_res_sens(int Ns, realtype t, N_Vector yy, N_Vector yp, N_Vector rr, N_Vector *yS,
                          N_Vector *ypS, N_Vector *rS, void *ud, N_Vector t1, N_Vector t2, N_Vector t3)
@@ -204,14 +325,12 @@ static int flow_res_sens(int Ns, realtype t, N_Vector yy, N_Vector yp, N_Vector 
   orbit_ctx *c = f->c;
   gallop_dae *d = c->d;
   const double *y = N_VGetArrayPointer(yy), *ypd = N_VGetArrayPointer(yp);
-  /* the staggered corrector calls this several times per step at the same
+  /* IDAS's Newton corrector calls this several times per step at the same
    * state: the assembly, not the sparse products, is the cost of a few
    * sensitivities (the Krylov products), so it is done once per state */
   const size_t bytes = (size_t)d->n * sizeof *y;
-  int fresh = 0;
   if (!(f->cached && !memcmp(y, f->yc, bytes) && !memcmp(ypd, f->ypc, bytes))) {
     f->cached = 0;
-    fresh = 1;
     int rc = dae_jacobians(d, y, ypd, f->W, NULL, c->A, c->B);
     if (!rc && Ns > f->nsx) rc = dae_dW(d, y, ypd, f->W, c->FW);
     if (rc) { f->rc = rc; return 1; }
@@ -220,65 +339,23 @@ static int flow_res_sens(int Ns, realtype t, N_Vector yy, N_Vector yp, N_Vector 
       memcpy(f->ypc, ypd, bytes);
       f->cached = 1;
     }
-  }
-  /* B = dR/dy' is the identity of q' = v and the lumped masses: a few
-   * entries of the shared pattern, kept apart so that the products pass
-   * over A's entries alone (issue 23: 40 % of a sensitivity flow went to
-   * these products) */
-  if (fresh || f->nb < 0) {
-    f->nb = 0;
-    if (f->bpos)
-      for (int col = 0; col < d->n; col++)
-        for (sunindextype p = d->colptr[col]; p < d->colptr[col + 1]; p++)
-          if (c->B[p] != 0.0) { f->bpos[f->nb] = p; f->bcol[f->nb++] = col; }
+    if (f->acsr) flow_rows_fill(f);
   }
   f->rS = rS;
   f->nrs = Ns;
-  for (int j = 0; j < Ns; j++) {
-    double *r = N_VGetArrayPointer(rS[j]);
-    if (j >= f->nsx) memcpy(r, c->FW, (size_t)d->n * sizeof *r);
-    else memset(r, 0, (size_t)d->n * sizeof *r);
-  }
-  if (!f->bpos) {   /* no memory for the list: both at every entry */
-    for (int j = 0; j < Ns; j++) {
-      const double *s = N_VGetArrayPointer(yS[j]), *sp = N_VGetArrayPointer(ypS[j]);
-      double *r = N_VGetArrayPointer(rS[j]);
-      for (int col = 0; col < d->n; col++)
-        for (sunindextype p = d->colptr[col]; p < d->colptr[col + 1]; p++)
-          r[d->rowind[p]] += c->A[p] * s[col] + c->B[p] * sp[col];
-    }
+  if (f->acsr) {
+    flow_products(f, Ns, yS, ypS, rS);
     return 0;
   }
-  /* A s_j four sensitivities at a time: each entry of A read once for
-   * four products */
-  int j = 0;
-  for (; j + 4 <= Ns; j += 4) {
-    const double *s0 = N_VGetArrayPointer(yS[j]), *s1 = N_VGetArrayPointer(yS[j + 1]);
-    const double *s2 = N_VGetArrayPointer(yS[j + 2]), *s3 = N_VGetArrayPointer(yS[j + 3]);
-    double *r0 = N_VGetArrayPointer(rS[j]), *r1 = N_VGetArrayPointer(rS[j + 1]);
-    double *r2 = N_VGetArrayPointer(rS[j + 2]), *r3 = N_VGetArrayPointer(rS[j + 3]);
-    for (int col = 0; col < d->n; col++) {
-      const double a0 = s0[col], a1 = s1[col], a2 = s2[col], a3 = s3[col];
-      for (sunindextype p = d->colptr[col]; p < d->colptr[col + 1]; p++) {
-        const sunindextype i = d->rowind[p];
-        const double v = c->A[p];
-        r0[i] += v * a0; r1[i] += v * a1; r2[i] += v * a2; r3[i] += v * a3;
-      }
-    }
-  }
-  for (; j < Ns; j++) {
-    const double *s = N_VGetArrayPointer(yS[j]);
+  /* no memory for the rows: column by column, one sensitivity at a time */
+  for (int j = 0; j < Ns; j++) {
+    const double *s = N_VGetArrayPointer(yS[j]), *sp = N_VGetArrayPointer(ypS[j]);
     double *r = N_VGetArrayPointer(rS[j]);
-    for (int col = 0; col < d->n; col++) {
-      const double a = s[col];
-      if (a == 0.0) continue;
-      for (sunindextype p = d->colptr[col]; p < d->colptr[col + 1]; p++) r[d->rowind[p]] += c->A[p] * a;
-    }
-  }
-  for (j = 0; j < Ns; j++) {
-    const double *sp = N_VGetArrayPointer(ypS[j]);
-    double *r = N_VGetArrayPointer(rS[j]);
-    for (int k = 0; k < f->nb; k++) r[d->rowind[f->bpos[k]]] += c->B[f->bpos[k]] * sp[f->bcol[k]];
+    if (j >= f->nsx) memcpy(r, c->FW, bytes);
+    else memset(r, 0, bytes);
+    for (int col = 0; col < d->n; col++)
+      for (sunindextype p = d->colptr[col]; p < d->colptr[col + 1]; p++)
+        r[d->rowind[p]] += c->A[p] * s[col] + c->B[p] * sp[col];
   }
   return 0;
 }
@@ -460,7 +537,12 @@ static int flow_sens_setup(flow_run *fr, orbit_ctx *c, flow_data *fd, int nv, co
   STEP(IDASensInit(mem, Ns, IDA_STAGGERED, flow_res_sens, fr->yS, fr->ypS), "IDASensInit");
   STEP(IDASensSStolerances(mem, rtol, fr->atolS), "IDASensSStolerances");
   STEP(IDASetSensErrCon(mem, c->o.sens_errcon ? SUNTRUE : SUNFALSE), "IDASetSensErrCon");
-  if (c->o.sens_corrector == ORBIT_SENS_LINEAR) {
+  if (flow_rows_setup(fd)) {   /* no memory: the column loop */
+    free(fd->acsr);
+    fd->acsr = NULL;
+  }
+  if (c->o.sens_corrector == ORBIT_SENS_LINEAR ||
+      (c->o.sens_corrector == ORBIT_SENS_AUTO && Ns >= ORBIT_SENS_LINEAR_FROM)) {
     fd->LS = fr->LS;
     fd->kbuf = malloc((size_t)n * FLOW_SOLVE_BLOCK * sizeof *fd->kbuf);
     fr->NLSS = sens_linear_nls_new(fr->ctx, fd->kbuf ? flow_solve_all : NULL, fd);
@@ -472,9 +554,6 @@ static int flow_sens_setup(flow_run *fr, orbit_ctx *c, flow_data *fd, int nv, co
   if (sens_start(c, fd, N_VGetArrayPointer(fr->y), N_VGetArrayPointer(fr->yp), Ns, V, fr->yS, fr->ypS)) return 1;
   fd->yc = malloc(2 * (size_t)n * sizeof *fd->yc);   /* no cache without memory: assemble every call */
   fd->ypc = fd->yc ? fd->yc + n : NULL;
-  fd->bpos = malloc((size_t)c->d->nnz * sizeof *fd->bpos);
-  fd->bcol = malloc((size_t)c->d->nnz * sizeof *fd->bcol);
-  if (!fd->bpos || !fd->bcol) { free(fd->bpos); free(fd->bcol); fd->bpos = NULL; fd->bcol = NULL; }
   STEP(IDAReInit(mem, 0.0, fr->y, fr->yp), "IDAReInit");
   STEP(IDASensReInit(mem, IDA_STAGGERED, fr->yS, fr->ypS), "IDASensReInit");
   return 0;
@@ -531,9 +610,15 @@ static void flow_release(flow_run *fr, flow_data *fd)
   if (fr->ctx) SUNContext_Free(&fr->ctx);
   free(fr->atolS);
   free(fd->yc);
-  free(fd->bpos);
-  free(fd->bcol);
   free(fd->kbuf);
+  free(fd->rowptr);
+  free(fd->colind);
+  free(fd->csc_of);
+  free(fd->acsr);
+  free(fd->browptr);
+  free(fd->bcolind);
+  free(fd->bcsr);
+  free(fd->sbuf);
 }
 
 /* The flow's wall and CPU seconds into the kind it is of, and the progress
@@ -557,7 +642,7 @@ int orbit_flow_sens(orbit_ctx *c, const double *x0, double T, double W, double *
 {
   const double rtol = tolf * c->o.rtol, atol = tolf * c->o.atol;
   const double w0 = dyn_clock(), cpu0 = (double)clock() / CLOCKS_PER_SEC;
-  flow_data fd = { .c = c, .W = W, .nsx = nv, .nb = -1 };
+  flow_data fd = { .c = c, .W = W, .nsx = nv };
   flow_run fr;
   memset(&fr, 0, sizeof fr);
   fr.Ns = MV ? nv + (xW ? 1 : 0) : 0;

@@ -39,9 +39,12 @@ typedef struct {
   double t_max;             /* settling start: time limit, s (3000, as sweep)    */
   int sens_errcon;          /* 1: the sensitivities in IDAS's error test (0: the
                                steps are the state's; see docs/orbits.md)       */
-  int sens_corrector;       /* ORBIT_SENS_LINEAR (default): one fresh set-up and
-                               one solve per step (sens_linear_nls.h);
-                               ORBIT_SENS_NEWTON: IDAS's Newton iteration    */
+  int sens_corrector;       /* ORBIT_SENS_AUTO (default): LINEAR for flows of
+                               ORBIT_SENS_LINEAR_FROM sensitivities or more,
+                               NEWTON below; ORBIT_SENS_LINEAR: one fresh
+                               set-up and one solve per step
+                               (sens_linear_nls.h); ORBIT_SENS_NEWTON:
+                               IDAS's Newton iteration                       */
   int newton;               /* ORBIT_NEWTON_*: the shooting Jacobian (dense: the
                                branch needs M; `gallop orbit` defaults to auto) */
   double settle_tol;        /* settling start: the cycle detector's relative
@@ -77,7 +80,12 @@ typedef struct {
 } orbit_options;
 
 /* The sensitivities' corrector (orbit_options.sens_corrector). */
-enum { ORBIT_SENS_LINEAR = 0, ORBIT_SENS_NEWTON = 1 };
+enum { ORBIT_SENS_AUTO = 0, ORBIT_SENS_LINEAR = 1, ORBIT_SENS_NEWTON = 2 };
+/* auto's threshold: the set-up at every step costs more than it saves for a
+ * direction or two (one directional sensitivity: 10 % slower on S1_graded24,
+ * 49.4 s against 44.5 s for the 220 flows of --newton krylov), and saves
+ * 2.4 times for 207 (docs/performance.md 11b) */
+#define ORBIT_SENS_LINEAR_FROM 4
 
 /* The Newton linear solver of orbit_solve (orbit_krylov.h; docs/orbits.md):
  * dense: M from nd sensitivities per Jacobian, KLU on the bordered matrix;
