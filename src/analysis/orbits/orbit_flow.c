@@ -153,6 +153,7 @@ typedef struct {
   orbit_ctx *c;
   double W;
   int nsx;                  /* sensitivities with respect to x0 (the rest: W) */
+  int ns;                   /* all sensitivities (0: a plain flow)              */
   int rc;                   /* last assembly code                               */
   char msg[256];            /* IDAS's last error message                        */
   int cached;               /* c->A, B (, FW) hold the Jacobians at (yc, ypc)    */
@@ -191,6 +192,8 @@ static int flow_res(realtype t, N_Vector yy, N_Vector yp, N_Vector rr, void *ud)
   return rc ? 1 : 0;
 }
 
+static int flow_tangents(flow_data *f, const double *y, const double *yp);
+
 static int flow_jac(realtype t, realtype cj, N_Vector yy, N_Vector yp, N_Vector rr, SUNMatrix JJ,
                     void *ud, N_Vector t1, N_Vector t2, N_Vector t3)
 {
@@ -199,8 +202,17 @@ static int flow_jac(realtype t, realtype cj, N_Vector yy, N_Vector yp, N_Vector 
   gallop_dae *d = f->c->d;
   memcpy(SUNSparseMatrix_IndexPointers(JJ), d->colptr, ((size_t)d->n + 1) * sizeof(sunindextype));
   memcpy(SUNSparseMatrix_IndexValues(JJ), d->rowind, (size_t)d->nnz * sizeof(sunindextype));
-  const int rc = dae_jacobian(d, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp), f->W, cj,
-                              SUNSparseMatrix_Data(JJ));
+  double *J = SUNSparseMatrix_Data(JJ);
+  if (f->yc) {
+    /* a sensitivity flow: the one-solve corrector sets up at the state its
+     * sensitivity residual then takes, so the tangents are assembled once
+     * for both (J = A + cj B, as dae_jacobian adds them) */
+    if (flow_tangents(f, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp))) return 1;
+    const double *A = f->c->A, *B = f->c->B;
+    for (sunindextype p = 0; p < d->nnz; p++) J[p] = A[p] + cj * B[p];
+    return 0;
+  }
+  const int rc = dae_jacobian(d, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp), f->W, cj, J);
   if (rc) f->rc = rc;
   return rc ? 1 : 0;
 }
@@ -316,6 +328,30 @@ static void flow_products(flow_data *f, int Ns, N_Vector *yS, N_Vector *ypS, N_V
   }
 }
 
+/* c->A, B (and FW with a W sensitivity) at (y, yp), and A and B by rows:
+ * assembled once per state (IDAS's Newton corrector calls the sensitivity
+ * residual several times per step at one state, the one-solve corrector's
+ * set-up and residual come at one state; the assembly, not the sparse
+ * products, is the cost of a few sensitivities).  0, or 1 (f->rc). */
+static int flow_tangents(flow_data *f, const double *y, const double *yp)
+{
+  orbit_ctx *c = f->c;
+  gallop_dae *d = c->d;
+  const size_t bytes = (size_t)d->n * sizeof *y;
+  if (f->cached && !memcmp(y, f->yc, bytes) && !memcmp(yp, f->ypc, bytes)) return 0;
+  f->cached = 0;
+  int rc = dae_jacobians(d, y, yp, f->W, NULL, c->A, c->B);
+  if (!rc && f->ns > f->nsx) rc = dae_dW(d, y, yp, f->W, c->FW);
+  if (rc) { f->rc = rc; return 1; }
+  if (f->yc) {
+    memcpy(f->yc, y, bytes);
+    memcpy(f->ypc, yp, bytes);
+    f->cached = 1;
+  }
+  if (f->acsr) flow_rows_fill(f);
+  return 0;
+}
+
 /* r_j = A s_j + B s_j' (+ dR/dW for j >= nsx). */
 static int flow_res_sens(int Ns, realtype t, N_Vector yy, N_Vector yp, N_Vector rr, N_Vector *yS,
                          N_Vector *ypS, N_Vector *rS, void *ud, N_Vector t1, N_Vector t2, N_Vector t3)
@@ -325,22 +361,8 @@ static int flow_res_sens(int Ns, realtype t, N_Vector yy, N_Vector yp, N_Vector 
   orbit_ctx *c = f->c;
   gallop_dae *d = c->d;
   const double *y = N_VGetArrayPointer(yy), *ypd = N_VGetArrayPointer(yp);
-  /* IDAS's Newton corrector calls this several times per step at the same
-   * state: the assembly, not the sparse products, is the cost of a few
-   * sensitivities (the Krylov products), so it is done once per state */
   const size_t bytes = (size_t)d->n * sizeof *y;
-  if (!(f->cached && !memcmp(y, f->yc, bytes) && !memcmp(ypd, f->ypc, bytes))) {
-    f->cached = 0;
-    int rc = dae_jacobians(d, y, ypd, f->W, NULL, c->A, c->B);
-    if (!rc && Ns > f->nsx) rc = dae_dW(d, y, ypd, f->W, c->FW);
-    if (rc) { f->rc = rc; return 1; }
-    if (f->yc) {
-      memcpy(f->yc, y, bytes);
-      memcpy(f->ypc, ypd, bytes);
-      f->cached = 1;
-    }
-    if (f->acsr) flow_rows_fill(f);
-  }
+  if (flow_tangents(f, y, ypd)) return 1;
   f->rS = rS;
   f->nrs = Ns;
   if (f->acsr) {
@@ -646,6 +668,7 @@ int orbit_flow_sens(orbit_ctx *c, const double *x0, double T, double W, double *
   flow_run fr;
   memset(&fr, 0, sizeof fr);
   fr.Ns = MV ? nv + (xW ? 1 : 0) : 0;
+  fd.ns = fr.Ns;
   fr.rc = -1;
   if (!(T > 0.0)) { snprintf(err, errlen, "orbit: period %g s is not positive", T); return 1; }
   int status = 1;
