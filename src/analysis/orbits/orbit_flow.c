@@ -6,7 +6,9 @@
  * Jacobian of dae.h) from a consistent start, stopped exactly at T
  * (IDASetStopTime).  The sensitivity residual is analytic,
  *   r_j = A s_j + B s_j'  (+ dR/dW for the parameter sensitivity),
- * with A and B assembled once per call for all the sensitivities.
+ * with A and B assembled once per state for all the sensitivities, and
+ * solved at each step by the one-solve corrector of sens_linear_nls.h (4
+ * sensitivities or more, by default) or by IDAS's Newton iteration.
  */
 #include "analysis/orbits/orbit_flow.h"
 #include "analysis/orbits/sens_linear_nls.h"
@@ -19,7 +21,6 @@
 #include <string.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_klu.h>
-#include <sunnonlinsol/sunnonlinsol_newton.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 #include <time.h>
 
@@ -272,12 +273,7 @@ static void flow_rows_fill(flow_data *f)
   }
 }
 
-/* r_j = base_j + A s_j + B s_j' for all j, FLOW_PRODUCT_BLOCK at a time: the
- * block's s_j and s_j' interleaved (entry col of each side by side), then
- * one pass over the rows, each entry of A and B read once for the block and
- * its products summed in registers; base_j is 0, or dR/dW for j >= nsx.
- * Within a row the terms are added in the order of the columns, as the
- * column loop of flow_res_sens adds them. */
+/* r = base + A s + B s' for one sensitivity (base may be NULL: 0). */
 static void flow_product_one(const flow_data *f, const double *s, const double *sp, const double *base, double *r)
 {
   const int n = f->c->d->n;
@@ -289,6 +285,11 @@ static void flow_product_one(const flow_data *f, const double *s, const double *
   }
 }
 
+/* r_j = base_j + A s_j + B s_j' for all j, FLOW_PRODUCT_BLOCK at a time: the
+ * block's s_j and s_j' interleaved (entry col of each side by side), then
+ * one pass over the rows, each entry of A and B read once for the block and
+ * its products summed in registers; base_j is 0, or dR/dW for j >= nsx.
+ * Within a row A's terms are added in the order of the columns, then B's. */
 static void flow_products(flow_data *f, int Ns, N_Vector *yS, N_Vector *ypS, N_Vector *rS)
 {
   const gallop_dae *d = f->c->d;
@@ -297,7 +298,7 @@ static void flow_products(flow_data *f, int Ns, N_Vector *yS, N_Vector *ypS, N_V
   double *sb = f->sbuf;
   for (int j0 = 0; j0 < Ns; j0 += B) {
     const int m = Ns - j0 < B ? Ns - j0 : B;
-    if (m < 3) {   /* a block pass costs about three single ones */
+    if (m < 3) {   /* a block pass makes 8 products per entry however few are left */
       for (int j = j0; j < Ns; j++)
         flow_product_one(f, N_VGetArrayPointer(yS[j]), N_VGetArrayPointer(ypS[j]), j >= f->nsx ? FW : NULL,
                          N_VGetArrayPointer(rS[j]));
