@@ -26,22 +26,37 @@
 /* M from the sensitivities against (phi(x + h e_j) - phi(x - h e_j)) / 2h,
  * and d phi / dW against the same in W, at a point that is not on an orbit
  * (the flow map's derivative is checked, not a property of orbits). */
-Test(orbit, monodromy_against_central_differences, .timeout = 120)
+/* The point where the flow's derivatives are checked: the Den Hartog test
+ * cable at W = FLOW_CHECK_W and tight tolerances, the least stable mode of
+ * 0.1 m and its period (*x malloc'ed; the model in *m, freed by the caller
+ * after the context). */
+#define FLOW_CHECK_W 11.5
+static orbit_ctx *flow_check_point(gallop_model **m, double **x, double *T)
 {
-  gallop_model *m = orbit_test_den_hartog("den_hartog.csv");
+  *m = orbit_test_den_hartog("den_hartog.csv");
   orbit_options o;
   orbit_options_default(&o);
   o.rtol = 1e-10;
   o.atol = 1e-12;
+  orbit_ctx *c = orbit_test_ctx(*m, &o);
+  char err[1024], name[64];
+  *x = malloc(c->nd * sizeof **x);
+  cr_assert_eq(orbit_start_mode(c, FLOW_CHECK_W, NULL, 0.1, *x, T, name, sizeof name, err, sizeof err), 0, "%s",
+               err);
+  return c;
+}
+
+Test(orbit, monodromy_against_central_differences, .timeout = 120)
+{
+  gallop_model *m;
+  double *x, T;
+  orbit_ctx *c = flow_check_point(&m, &x, &T);
   char err[1024];
-  orbit_ctx *c = orbit_test_ctx(m, &o);
-  const double W = 11.5;
+  const double W = FLOW_CHECK_W;
   const int nd = c->nd;
-  double *x = malloc(nd * sizeof *x), *xp = malloc(nd * sizeof *xp), *xm = malloc(nd * sizeof *xm);
+  double *xp = malloc(nd * sizeof *xp), *xm = malloc(nd * sizeof *xm);
   double *fa = malloc(nd * sizeof *fa), *fb = malloc(nd * sizeof *fb), *M = malloc((size_t)nd * nd * sizeof *M);
-  double *xW = malloc(nd * sizeof *xW), *xT = malloc(nd * sizeof *xT), T;
-  char name[64];
-  cr_assert_eq(orbit_start_mode(c, W, NULL, 0.1, x, &T, name, sizeof name, err, sizeof err), 0, "%s", err);
+  double *xW = malloc(nd * sizeof *xW), *xT = malloc(nd * sizeof *xT);
   cr_assert_eq(orbit_flow(c, x, T, W, xT, NULL, NULL, M, xW, err, sizeof err), 0, "%s", err);
   /* The scaled matrix (entry (i, j) times scale_j / scale_i: the kinds made
    * comparable) is compared entry by entry, relative to its largest entry:
@@ -96,19 +111,14 @@ Test(orbit, monodromy_against_central_differences, .timeout = 120)
  * above catches it, this one says the two correctors agree.) */
 Test(orbit, one_solve_corrector_equals_idas_newton, .timeout = 120)
 {
-  gallop_model *m = orbit_test_den_hartog("den_hartog.csv");
-  orbit_options o;
-  orbit_options_default(&o);
-  o.rtol = 1e-10;
-  o.atol = 1e-12;
+  gallop_model *m;
+  double *x, T;
+  orbit_ctx *c = flow_check_point(&m, &x, &T);
   char err[1024];
-  orbit_ctx *c = orbit_test_ctx(m, &o);
-  const double W = 11.5;
+  const double W = FLOW_CHECK_W;
   const int nd = c->nd;
-  double *x = malloc(nd * sizeof *x), *xT = malloc(nd * sizeof *xT), *xW = malloc(nd * sizeof *xW), T;
+  double *xT = malloc(nd * sizeof *xT);
   double *M[2], *xWs[2];
-  char name[64];
-  cr_assert_eq(orbit_start_mode(c, W, NULL, 0.1, x, &T, name, sizeof name, err, sizeof err), 0, "%s", err);
   for (int k = 0; k < 2; k++) {
     c->o.sens_corrector = k ? ORBIT_SENS_NEWTON : ORBIT_SENS_LINEAR;
     M[k] = malloc((size_t)nd * nd * sizeof *M[k]);
@@ -131,7 +141,7 @@ Test(orbit, one_solve_corrector_equals_idas_newton, .timeout = 120)
   cr_assert(diff / Mmax < 1e-7, "M of the two correctors: %.3g", diff / Mmax);
   cr_assert(wdiff / wmax < 1e-7, "d phi / dW of the two correctors: %.3g", wdiff / wmax);
   for (int k = 0; k < 2; k++) { free(M[k]); free(xWs[k]); }
-  free(x); free(xT); free(xW);
+  free(x); free(xT);
   orbit_free(c);
   model_free(m);
 }

@@ -205,7 +205,7 @@ static int flow_jac(realtype t, realtype cj, N_Vector yy, N_Vector yp, N_Vector 
   memcpy(SUNSparseMatrix_IndexValues(JJ), d->rowind, (size_t)d->nnz * sizeof(sunindextype));
   double *J = SUNSparseMatrix_Data(JJ);
   if (f->yc) {
-    /* a sensitivity flow: the one-solve corrector sets up at the state its
+    /* a sensitivity flow (its buffers are set up): the one-solve corrector sets up at the state its
      * sensitivity residual then takes, so the tangents are assembled once
      * for both (J = A + cj B, as dae_jacobian adds them) */
     if (flow_tangents(f, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp))) return 1;
@@ -218,14 +218,18 @@ static int flow_jac(realtype t, realtype cj, N_Vector yy, N_Vector yp, N_Vector 
   return rc ? 1 : 0;
 }
 
-/* A by rows: the pattern's CSR structure and where each entry sits in the
- * CSC arrays, and room for B's rows (once per flow).  0, or 1 without
- * memory (then flow_res_sens takes the column loop). */
-static int flow_rows_setup(flow_data *f)
+/* A sensitivity flow's buffers (once per flow): the tangents' cache, A by
+ * rows (the pattern's CSR structure and where each entry sits in the CSC
+ * arrays), room for B's rows, the products' and the solves' blocks.  0, or
+ * 1 without memory. */
+static int flow_sens_buffers(flow_data *f)
 {
   const gallop_dae *d = f->c->d;
   const int n = d->n;
   const sunindextype nnz = d->nnz;
+  f->yc = malloc(2 * (size_t)n * sizeof *f->yc);
+  f->ypc = f->yc ? f->yc + n : NULL;
+  f->kbuf = malloc((size_t)n * FLOW_SOLVE_BLOCK * sizeof *f->kbuf);
   f->rowptr = calloc((size_t)n + 1, sizeof *f->rowptr);
   f->colind = malloc((size_t)nnz * sizeof *f->colind);
   f->csc_of = malloc((size_t)nnz * sizeof *f->csc_of);
@@ -235,8 +239,8 @@ static int flow_rows_setup(flow_data *f)
   f->bcsr = malloc((size_t)nnz * sizeof *f->bcsr);
   f->sbuf = calloc(2 * (size_t)n * FLOW_PRODUCT_BLOCK, sizeof *f->sbuf);
   sunindextype *next = malloc((size_t)n * sizeof *next);
-  if (!f->rowptr || !f->colind || !f->csc_of || !f->acsr || !f->browptr || !f->bcolind || !f->bcsr || !f->sbuf ||
-      !next) {
+  if (!f->yc || !f->kbuf || !f->rowptr || !f->colind || !f->csc_of || !f->acsr || !f->browptr || !f->bcolind ||
+      !f->bcsr || !f->sbuf || !next) {
     free(next);
     return 1;
   }
@@ -344,12 +348,10 @@ static int flow_tangents(flow_data *f, const double *y, const double *yp)
   int rc = dae_jacobians(d, y, yp, f->W, NULL, c->A, c->B);
   if (!rc && f->ns > f->nsx) rc = dae_dW(d, y, yp, f->W, c->FW);
   if (rc) { f->rc = rc; return 1; }
-  if (f->yc) {
-    memcpy(f->yc, y, bytes);
-    memcpy(f->ypc, yp, bytes);
-    f->cached = 1;
-  }
-  if (f->acsr) flow_rows_fill(f);
+  memcpy(f->yc, y, bytes);
+  memcpy(f->ypc, yp, bytes);
+  f->cached = 1;
+  flow_rows_fill(f);
   return 0;
 }
 
@@ -359,27 +361,10 @@ static int flow_res_sens(int Ns, realtype t, N_Vector yy, N_Vector yp, N_Vector 
 {
   (void)t; (void)rr; (void)t1; (void)t2; (void)t3;
   flow_data *f = ud;
-  orbit_ctx *c = f->c;
-  gallop_dae *d = c->d;
-  const double *y = N_VGetArrayPointer(yy), *ypd = N_VGetArrayPointer(yp);
-  const size_t bytes = (size_t)d->n * sizeof *y;
-  if (flow_tangents(f, y, ypd)) return 1;
+  if (flow_tangents(f, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp))) return 1;
   f->rS = rS;
   f->nrs = Ns;
-  if (f->acsr) {
-    flow_products(f, Ns, yS, ypS, rS);
-    return 0;
-  }
-  /* no memory for the rows: column by column, one sensitivity at a time */
-  for (int j = 0; j < Ns; j++) {
-    const double *s = N_VGetArrayPointer(yS[j]), *sp = N_VGetArrayPointer(ypS[j]);
-    double *r = N_VGetArrayPointer(rS[j]);
-    if (j >= f->nsx) memcpy(r, c->FW, bytes);
-    else memset(r, 0, bytes);
-    for (int col = 0; col < d->n; col++)
-      for (sunindextype p = d->colptr[col]; p < d->colptr[col + 1]; p++)
-        r[d->rowind[p]] += c->A[p] * s[col] + c->B[p] * sp[col];
-  }
+  flow_products(f, Ns, yS, ypS, rS);
   return 0;
 }
 
@@ -395,7 +380,7 @@ static int flow_solve_all(void *data)
   sun_klu_symbolic *sym = SUNLinSol_KLUGetSymbolic(f->LS);
   sun_klu_numeric *num = SUNLinSol_KLUGetNumeric(f->LS);
   sun_klu_common *com = SUNLinSol_KLUGetCommon(f->LS);
-  if (!sym || !num || !com || !f->kbuf) return 1;
+  if (!sym || !num || !com) return 1;
   for (int j0 = 0; j0 < f->nrs; j0 += FLOW_SOLVE_BLOCK) {
     const int m = f->nrs - j0 < FLOW_SOLVE_BLOCK ? f->nrs - j0 : FLOW_SOLVE_BLOCK;
     for (int j = 0; j < m; j++) {
@@ -535,7 +520,7 @@ static int flow_setup(flow_run *fr, orbit_ctx *c, flow_data *fd, const double *x
 static int flow_sens_setup(flow_run *fr, orbit_ctx *c, flow_data *fd, int nv, const double *V, double rtol,
                            double atol)
 {
-  const int n = c->n, nd = c->nd, Ns = fr->Ns;
+  const int nd = c->nd, Ns = fr->Ns;
   fr->yS = N_VCloneVectorArray(Ns, fr->y);
   fr->ypS = N_VCloneVectorArray(Ns, fr->y);
   fr->atolS = malloc((size_t)Ns * sizeof *fr->atolS);
@@ -560,23 +545,18 @@ static int flow_sens_setup(flow_run *fr, orbit_ctx *c, flow_data *fd, int nv, co
   STEP(IDASensInit(mem, Ns, IDA_STAGGERED, flow_res_sens, fr->yS, fr->ypS), "IDASensInit");
   STEP(IDASensSStolerances(mem, rtol, fr->atolS), "IDASensSStolerances");
   STEP(IDASetSensErrCon(mem, c->o.sens_errcon ? SUNTRUE : SUNFALSE), "IDASetSensErrCon");
-  if (flow_rows_setup(fd)) {   /* no memory: the column loop */
-    free(fd->acsr);
-    fd->acsr = NULL;
-  }
+  fr->what = "sensitivity buffers (out of memory)";
+  if (flow_sens_buffers(fd)) return 1;
   if (c->o.sens_corrector == ORBIT_SENS_LINEAR ||
       (c->o.sens_corrector == ORBIT_SENS_AUTO && Ns >= ORBIT_SENS_LINEAR_FROM)) {
     fd->LS = fr->LS;
-    fd->kbuf = malloc((size_t)n * FLOW_SOLVE_BLOCK * sizeof *fd->kbuf);
-    fr->NLSS = sens_linear_nls_new(fr->ctx, fd->kbuf ? flow_solve_all : NULL, fd);
+    fr->NLSS = sens_linear_nls_new(fr->ctx, flow_solve_all, fd);
     if (!fr->NLSS) return 1;
     STEP(IDASetNonlinearSolverSensStg(mem, fr->NLSS), "IDASetNonlinearSolverSensStg");
   }
   fr->what = "consistent sensitivity start";
   fr->rc = 0;
   if (sens_start(c, fd, N_VGetArrayPointer(fr->y), N_VGetArrayPointer(fr->yp), Ns, V, fr->yS, fr->ypS)) return 1;
-  fd->yc = malloc(2 * (size_t)n * sizeof *fd->yc);   /* no cache without memory: assemble every call */
-  fd->ypc = fd->yc ? fd->yc + n : NULL;
   STEP(IDAReInit(mem, 0.0, fr->y, fr->yp), "IDAReInit");
   STEP(IDASensReInit(mem, IDA_STAGGERED, fr->yS, fr->ypS), "IDASensReInit");
   return 0;

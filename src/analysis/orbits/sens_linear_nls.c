@@ -7,8 +7,7 @@
 typedef struct {
   SUNNonlinSolSysFn sys;
   SUNNonlinSolLSetupFn lsetup;
-  SUNNonlinSolLSolveFn lsolve;
-  sens_solve_all_fn solve_all;  /* or NULL: lsolve */
+  sens_solve_all_fn solve_all;  /* in place of IDAS's solve of one vector at a time */
   void *solve_data;
   N_Vector delta;               /* the correction's work vector (IDAS's sensitivity wrapper) */
   long iters, fails;
@@ -52,12 +51,7 @@ static int lnls_solve(SUNNonlinearSolver S, N_Vector y0, N_Vector ycor, N_Vector
     if ((rc = c->lsetup(SUNFALSE, &jcur, mem))) return lnls_code(c, rc);
   }
   if ((rc = c->sys(ycor, c->delta, mem))) return lnls_code(c, rc);
-  if (c->solve_all) {
-    if (c->solve_all(c->solve_data)) return lnls_code(c, 1);
-  } else {
-    N_VScale(-1.0, c->delta, c->delta);
-    if (c->lsolve && (rc = c->lsolve(c->delta, mem))) return lnls_code(c, rc);
-  }
+  if (c->solve_all(c->solve_data)) return lnls_code(c, 1);
   N_VLinearSum(1.0, ycor, 1.0, c->delta, ycor);
   c->iters++;
   return SUN_NLS_SUCCESS;
@@ -87,9 +81,11 @@ static int lnls_set_lsetup(SUNNonlinearSolver S, SUNNonlinSolLSetupFn f)
   return SUN_NLS_SUCCESS;
 }
 
+/* IDAS's solve of one sensitivity at a time is not called: solve_all makes
+ * them all on the same factors. */
 static int lnls_set_lsolve(SUNNonlinearSolver S, SUNNonlinSolLSolveFn f)
 {
-  LNLS(S)->lsolve = f;
+  (void)S; (void)f;
   return SUN_NLS_SUCCESS;
 }
 
@@ -128,6 +124,7 @@ static int lnls_num_fails(SUNNonlinearSolver S, long *n)
 
 SUNNonlinearSolver sens_linear_nls_new(SUNContext ctx, sens_solve_all_fn solve_all, void *solve_data)
 {
+  if (!solve_all) return NULL;
   SUNNonlinearSolver S = SUNNonlinSolNewEmpty(ctx);
   if (!S) return NULL;
   S->content = calloc(1, sizeof(linear_nls));

@@ -26,9 +26,9 @@
  * failure (recoverable). */
 typedef int (*sens_solve_all_fn)(void *data);
 
-/* The solver, for IDASetNonlinearSolverSensStg; NULL without memory.
- * solve_all may be NULL (IDAS's linear solve, one sensitivity at a time).
- * The caller frees it with SUNNonlinSolFree after IDAFree. */
+/* The solver, for IDASetNonlinearSolverSensStg; NULL without memory or
+ * without solve_all.  The caller frees it with SUNNonlinSolFree after
+ * IDAFree. */
 SUNNonlinearSolver sens_linear_nls_new(SUNContext ctx, sens_solve_all_fn solve_all, void *solve_data);
 
 #endif
