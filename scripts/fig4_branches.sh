@@ -72,7 +72,8 @@ for part in $parts; do
       timed S1_graded24_hopf "$GALLOP" branch "$S1" --wind-range 0:25 "${BRANCH_OPTS[@]}" \
         --out "$out/fig4_branch_S1_graded24_hopf.csv" > "$out/fig4_branch_S1_graded24_hopf.txt" || true ;;
     large)
-      if ! "$GALLOP" branch --help | grep -q -- '--from-orbit'; then
+      # grep reads all of --help: a -q that stops early would SIGPIPE gallop under pipefail
+      if ! "$GALLOP" branch --help | grep -- '--from-orbit' > "$tmp/branch_help"; then
         echo "fig4_branches.sh: this gallop has no 'branch --from-orbit': the large S1 branch is skipped" >&2
         continue
       fi

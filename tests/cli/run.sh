@@ -92,7 +92,8 @@ done
 run "--version" 0 '^sundials = [0-9]' "$G" --version
 run "--version: git commit" 0 '^git_commit = ' "$G" --version
 run "--version: KLU, NLopt, LAPACK, BLAS" 0 '^blas = ' "$G" --version
-for k in suitesparse nlopt lapack; do "$G" --version | grep -q "^$k = [0-9]" || bad "--version: no $k"; done
+"$G" --version > "$T/version.out"
+for k in suitesparse nlopt lapack; do grep -q "^$k = [0-9]" "$T/version.out" || bad "--version: no $k"; done
 
 # 3. usage errors
 S1=$root/models/benchmark/S1_paper16.cfg
@@ -313,10 +314,11 @@ fi
 
 # 7. issue 26: what a new user reaches first
 # 7a. README, make demo and the first examples on the recommended mesh
-if grep -E '^build/gallop .*models/benchmark/S[123](_paper16)?\.cfg' "$root/README.md" | grep -q .; then
+if grep -qE '^build/gallop .*models/benchmark/S[123](_paper16)?\.cfg' "$root/README.md"; then
   bad "README: a first command on the paper's mesh"; else ok "README: the commands use the recommended mesh"; fi
 demo=$(make -s -n -C "$root" demo 2>/dev/null | grep -E 'gallop (check|static|onset)')
-echo "$demo" | grep -q 'S1_graded24.cfg' && ! echo "$demo" | grep -qE 'S1_paper16|benchmark\.cfg' \
+printf '%s\n' "$demo" > "$T/demo.txt"
+grep -q 'S1_graded24.cfg' "$T/demo.txt" && ! grep -qE 'S1_paper16|benchmark\.cfg' "$T/demo.txt" \
   && ok "make demo runs the recommended mesh" || bad "make demo: $demo"
 # 7b. the mesh warning of check repeated in the summaries (a 4-element
 #     clamped cable warns, cheaply; the recommended mesh is silent)
@@ -346,9 +348,11 @@ run "orbit: trivial_multiplier_distance beside trivial_multiplier" 0 '^trivial_m
   "$G" orbit "$root/models/verification/den_hartog_taut.cfg" --set cable.elements=8 --set aero.elements=4 \
   --set damping.ratio=0.05 --set aero.diameter=0.3 --wind 12.2 --out "$T/orb.csv"
 grep -q '^trivial_multiplier = ' "$T/out" && ok "orbit: trivial_multiplier kept" || bad "orbit: trivial_multiplier gone"
-"$G" sweep --help | grep -q -- '--direction up|down|both$' && ! "$G" sweep --help | grep -q 'bothdefault' \
+"$G" sweep --help > "$T/sweep_help.txt"
+grep -q -- '--direction up|down|both$' "$T/sweep_help.txt" && ! grep -q 'bothdefault' "$T/sweep_help.txt" \
   && ok "sweep --help: the option and its help apart" || bad "sweep --help: $("$G" sweep --help | grep -- --direction)"
-sed -n '/^\.SH FILES/,$p' "$T/gallop.1" | grep -q 'PREFIX' && bad "man page: a literal PREFIX in FILES/SEE ALSO" \
+sed -n '/^\.SH FILES/,$p' "$T/gallop.1" > "$T/man_files.txt"
+grep -q 'PREFIX' "$T/man_files.txt" && bad "man page: a literal PREFIX in FILES/SEE ALSO" \
   || ok "man page: FILES and SEE ALSO name the directories"
 grep -q '/share/gallop/models/aero' "$T/gallop.1" && grep -q '/share/doc/gallop' "$T/gallop.1" \
   && ok "man page: the data and documentation directories" || bad "man page: directories missing"
@@ -373,7 +377,8 @@ printf 'model = "%s";\nanalysis = "check";\nparameters = ( { key = "ice.angle"; 
 "$G" study "$T/st.cfg" --out "$T/st.csv" > /dev/null 2> "$T/st.err"
 [ "$(grep -c '^gallop study: case [01] ok' "$T/st.err")" -eq 2 ] && ok "study: a log line per case" || bad "study: $(cat "$T/st.err")"
 run "--verbose accepted by every command (check)" 0 '^valid = yes' "$G" check "$S1" --verbose
-"$G" help | grep -q -- '--quiet' && "$G" help | grep -q -- '--verbose' && ok "help: --quiet and --verbose (common options)" \
+"$G" help > "$T/help.txt"
+grep -q -- '--quiet' "$T/help.txt" && grep -q -- '--verbose' "$T/help.txt" && ok "help: --quiet and --verbose (common options)" \
   || bad "help: no --quiet/--verbose"
 
 # 7f. gallop plot: every kind from the study's own tables in results/ (the
