@@ -4,6 +4,9 @@
  *   - the subspace iteration with Schur-Rayleigh-Ritz on a known
  *     non-normal matrix finds its dominant eigenvalues, keeps every one of
  *     modulus >= rho (and a guard), and survives a change of scales;
+ *   - the Ritz values of the block Krylov space of two steps
+ *     (orbit_subspace_krylov_ritz) converge faster than the basis's, and
+ *     fail with the wrong step's images;
  *   - the Newton-Picard orbit equals the dense one (period, state,
  *     amplitude) and its multipliers the dense dgeev ones, none of modulus
  *     >= rho missing;
@@ -98,21 +101,29 @@ static void apply(int n, const double *M, const orbit_subspace *s, double *Z)
     }
 }
 
-Test(orbit_picard, subspace_iteration_on_a_known_matrix)
+/* The 40 x 40 test matrix of known_matrix: 8 eigenvalues of modulus >= 0.5
+ * (1, 0.97 e^{+-0.3i}, 0.9, -0.85, 0.7 e^{+-i}, 0.55), 32 below 0.4. */
+enum { KNOWN_N = 40 };
+static double *known_test_matrix(void)
 {
-  /* 8 eigenvalues of modulus >= 0.5 (two complex pairs), 32 below 0.4 */
-  enum { N = 40 };
-  double mod[40], arg[40];
+  double mod[KNOWN_N], arg[KNOWN_N];
   int nev = 0;
   const double big_mod[] = { 1.0, 0.97, 0.9, -0.85, 0.7, 0.55 }, big_arg[] = { 0.0, 0.3, 0.0, 0.0, 1.0, 0.0 };
   for (int e = 0; e < 6; e++) { mod[nev] = big_mod[e]; arg[nev] = big_arg[e]; nev++; }
   for (int e = 0; e < 16; e++) { mod[nev] = 0.4 * pow(0.7, e); arg[nev] = (e % 3) * 0.7; nev++; }
   int dim = 0;
   for (int e = 0; e < nev; e++) dim += arg[e] == 0.0 ? 1 : 2;
-  while (dim < N) { mod[nev] = 1e-3 * (dim + 1); arg[nev] = 0.0; nev++; dim++; }
-  double *M = malloc((size_t)N * N * sizeof *M), ones[N];
+  while (dim < KNOWN_N) { mod[nev] = 1e-3 * (dim + 1); arg[nev] = 0.0; nev++; dim++; }
+  double *M = malloc((size_t)KNOWN_N * KNOWN_N * sizeof *M);
   cr_assert_not_null(M);
-  known_matrix(N, mod, arg, nev, M);
+  known_matrix(KNOWN_N, mod, arg, nev, M);
+  return M;
+}
+
+Test(orbit_picard, subspace_iteration_on_a_known_matrix)
+{
+  enum { N = KNOWN_N };
+  double *M = known_test_matrix(), ones[N];
   for (int i = 0; i < N; i++) ones[i] = 1.0;
   orbit_subspace *s = orbit_subspace_new(N, N, ones);
   cr_assert_not_null(s);
@@ -146,6 +157,59 @@ Test(orbit_picard, subspace_iteration_on_a_known_matrix)
   cr_assert(w2 < 1e-8, "rescaled Ritz values off by %g", w2);
   orbit_subspace_free(s);
   free(M);
+}
+
+/* The block Krylov values of two steps against the basis's own, on the
+ * known matrix of the test above with a basis of 12 (8 eigenvalues of
+ * modulus >= 0.55, the next 0.4): the basis's values converge as powers
+ * of 0.4 / 0.55 per step, the union of two steps' (24 columns, the next
+ * eigenvalues of the union's reach 0.4 * 0.7^5 = 0.067) much faster.
+ * Images from the wrong step (Zp of the pairs after, not before) must
+ * fail: the union's Rayleigh quotient is then no projection of M. */
+Test(orbit_picard, krylov_values_of_two_steps_beat_the_basis)
+{
+  enum { N = KNOWN_N, P = 12, STEPS = 8 };
+  double *M = known_test_matrix(), ones[N];
+  double *Vk = malloc((size_t)2 * N * P * sizeof *Vk), *Zk = Vk + (size_t)N * P, kr[2 * P], ki[2 * P];
+  cr_assert_not_null(Vk);
+  for (int i = 0; i < N; i++) ones[i] = 1.0;
+  orbit_subspace *s = orbit_subspace_new(N, P, ones);
+  cr_assert_not_null(s);
+  s->grow = P;
+  const double want_re[] = { 1.0, 0.97 * cos(0.3), 0.97 * cos(0.3), 0.9, -0.85, 0.7 * cos(1.0), 0.7 * cos(1.0), 0.55 };
+  const double want_im[] = { 0.0, 0.97 * sin(0.3), -0.97 * sin(0.3), 0.0, 0.0, 0.7 * sin(1.0), -0.7 * sin(1.0), 0.0 };
+  char err[256];
+  double eb = 0.0, ek = 0.0;
+  int pp = 0;
+  for (int k = 0; k < STEPS; k++) {
+    pp = s->p;
+    memcpy(Vk, s->V, (size_t)N * pp * sizeof *Vk);
+    memcpy(Zk, s->Z, (size_t)N * pp * sizeof *Zk);
+    orbit_subspace_power(s);
+    apply(N, M, s, s->Z);
+    s->have_z = 1;
+    cr_assert_eq(orbit_subspace_ritz(s, err, sizeof err), 0, "%s", err);
+    if (k == 0) continue;   /* no pairs of a step before yet */
+    const int m = orbit_subspace_krylov_ritz(s, Vk, Zk, pp, kr, ki, err, sizeof err);
+    cr_assert(m >= 8, "%d Krylov values: %s", m, err);
+    eb = ek = 0.0;
+    for (int i = 0; i < 8; i++) {
+      eb = fmax(eb, hypot(s->wr[i] - want_re[i], s->wi[i] - want_im[i]));
+      ek = fmax(ek, hypot(kr[i] - want_re[i], ki[i] - want_im[i]));
+    }
+    cr_log_info("step %d: the 8 dominant values within %.2e (basis of %d) and %.2e (Krylov, %d)", k, eb, s->p, ek, m);
+  }
+  /* seen: 1.1e-8 against the basis's 1.4e-5 after 8 steps */
+  cr_assert(ek < 1e-7, "Krylov values off by %g after %d steps", ek, STEPS);
+  cr_assert(ek < 1e-2 * eb, "Krylov values %g, the basis's %g: no gain", ek, eb);
+  /* the images of the wrong pairs: the current Z in place of the kept one */
+  const int mbad = orbit_subspace_krylov_ritz(s, Vk, s->Z, pp, kr, ki, err, sizeof err);
+  double eb2 = 0.0;
+  for (int i = 0; i < 8 && i < mbad; i++) eb2 = fmax(eb2, hypot(kr[i] - want_re[i], ki[i] - want_im[i]));
+  cr_log_info("with the wrong images: %.2e", eb2);
+  cr_assert(eb2 > 1e-3, "wrong images gave values within %g", eb2);
+  orbit_subspace_free(s);
+  free(M); free(Vk);
 }
 
 /* ---- against the dense monodromy on the Den Hartog test cable ---------------- */

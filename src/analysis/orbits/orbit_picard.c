@@ -34,7 +34,10 @@ typedef struct {
   double *A;                /* (cap + 2)^2: the reduced system                  */
   double *b;                /* cap + 2                                          */
   int *ipiv;
-  double *old;              /* 2 cap: Ritz values (np_refine)                   */
+  double *old;              /* 4 cap: Ritz values before a refinement step       */
+  double *Vk, *Zk;          /* nd x cap each: a refinement step's pairs, kept    */
+  double *kwr, *kwi;        /* 2 cap each: the Krylov Ritz values (np_refine)    */
+  int nk;                   /* how many (0: none yet)                            */
   double g, h, norm;        /* phase and arclength residuals, max norm           */
   long blocks;
   double residual0;         /* the first flow's residual (the predictor's)        */
@@ -363,28 +366,47 @@ static int np_iterate(np_data *d, nk_report *rep)
 /* Further SRR steps at the solution (orbit_solve), until the Ritz values
  * within np_band of the unit circle move less than np_ritz_tol and those
  * out to ORBIT_PICARD_BAND less than 100 np_ritz_tol, or the leading Schur
- * vectors within np_band span an invariant subspace to np_ritz_res. */
+ * vectors within np_band span an invariant subspace to np_ritz_res.  The
+ * values compared (and reported, np_finish) are those of the block Krylov
+ * space of two steps (orbit_subspace_krylov_ritz): the pairs of the step
+ * before, kept, and the new ones, all at the solution (np_iterate ends on
+ * a block flow there).  The basis's own values are the reference of the
+ * first step only. */
 static int np_refine(np_data *d)
 {
   const orbit_options *o = &d->c->o;
   orbit_subspace *sub = d->sub;
-  double *old = d->old;     /* the Ritz values before */
+  const int nd = d->nd;
+  double *old = d->old;     /* the values before: 2 cap (re, im) pairs */
+  d->nk = 0;
   for (int k = 0; k < o->np_srr_max; k++) {
     const int p0 = sub->p;
-    for (int i = 0; i < p0; i++) { old[2 * i] = sub->wr[i]; old[2 * i + 1] = sub->wi[i]; }
+    const int nold = d->nk > 0 ? d->nk : p0;
+    for (int i = 0; i < nold; i++) {
+      old[2 * i] = d->nk > 0 ? d->kwr[i] : sub->wr[i];
+      old[2 * i + 1] = d->nk > 0 ? d->kwi[i] : sub->wi[i];
+    }
+    /* the step's pairs, in the scales the block flow keeps (the solution's) */
+    const int keep = !memcmp(sub->sigma, d->c->scale, (size_t)nd * sizeof *d->c->scale);
+    memcpy(d->Vk, sub->V, (size_t)nd * p0 * sizeof *d->Vk);
+    memcpy(d->Zk, sub->Z, (size_t)nd * p0 * sizeof *d->Zk);
     if (np_block(d)) return 1;
+    d->nk = keep ? orbit_subspace_krylov_ritz(sub, d->Vk, d->Zk, p0, d->kwr, d->kwi, d->err, sizeof d->err) : 0;
+    if (d->nk < 0) return 1;
+    const double *wr = d->nk > 0 ? d->kwr : sub->wr, *wi = d->nk > 0 ? d->kwi : sub->wi;
+    const int nnew = d->nk > 0 ? d->nk : sub->p;
     /* the change of each against its tolerance: np_ritz_tol within
      * np_band of the circle, 100 times it out to ORBIT_PICARD_BAND */
     double worst = 0.0;
-    for (int i = 0; i < sub->p && i < p0; i++) {
-      const double mod = hypot(sub->wr[i], sub->wi[i]);
+    for (int i = 0; i < nnew && i < nold; i++) {
+      const double mod = hypot(wr[i], wi[i]);
       if (mod < 1.0 - fmax(ORBIT_PICARD_BAND, o->np_band)) continue;
       const double f = fabs(1.0 - mod) <= o->np_band ? 1.0 : 0.01;
-      worst = fmax(worst, f * hypot(sub->wr[i] - old[2 * i], fabs(sub->wi[i]) - fabs(old[2 * i + 1])));
+      worst = fmax(worst, f * hypot(wr[i] - old[2 * i], fabs(wi[i]) - fabs(old[2 * i + 1])));
     }
-    NP_TRACE("np: refine %d p %d worst %.3e resid %.2e mu1 %.10f lead %.2e %.2e %.2e %.2e\n", k, sub->p, worst,
-              sub->resid, hypot(sub->wr[1], sub->wi[1]), sub->lead_resid[0], sub->lead_resid[2], sub->lead_resid[4],
-              sub->lead_resid[8]);
+    NP_TRACE("np: refine %d p %d krylov %d worst %.3e resid %.2e mu1 %.10f lead %.2e %.2e %.2e %.2e\n", k, sub->p,
+              d->nk, worst, sub->resid, hypot(wr[1], wi[1]), sub->lead_resid[0], sub->lead_resid[2],
+              sub->lead_resid[4], sub->lead_resid[8]);
     /* or the leading Schur vectors within np_band invariant to np_ritz_res:
      * the Ritz values' errors go about as its square (S1 at 10 m/s: 7.5e-4
      * for 4.7e-7 on 0.99596), while their changes between steps carry the
@@ -411,10 +433,13 @@ static int np_finish(np_data *d, orbit_solution *sol)
   if (!sol->mult_re) return 1;
   sol->mult_im = sol->mult_re + p;
   sol->nmult = p;
+  /* the refinement's Krylov values where it ran (p of them: the basis's
+   * size, the rest of the union's are below its accuracy) */
+  const int krylov = d->nk >= p;
   for (int i = 0; i < p; i++) {
-    sol->mult_re[i] = sub->wr[i];
-    sol->mult_im[i] = sub->wi[i];
-    if (hypot(sub->wr[i], sub->wi[i]) >= d->c->o.np_rho) sol->subspace_big++;
+    sol->mult_re[i] = krylov ? d->kwr[i] : sub->wr[i];
+    sol->mult_im[i] = krylov ? d->kwi[i] : sub->wi[i];
+    if (hypot(sol->mult_re[i], sol->mult_im[i]) >= d->c->o.np_rho) sol->subspace_big++;
   }
   if (!d->arc) return 0;
   /* the tangent: the reduced system with the tangent's right-hand side,
@@ -440,6 +465,8 @@ static void np_free(np_data *d)
   free(d->A);
   free(d->ipiv);
   free(d->old);
+  free(d->Vk);
+  free(d->kwr);
 }
 
 static int np_alloc(np_data *d)
@@ -450,8 +477,12 @@ static int np_alloc(np_data *d)
   d->Vp = malloc((size_t)2 * nd * cap * sizeof *d->Vp);
   d->A = malloc(((size_t)(cap + 2) * (cap + 2) + cap + 2) * sizeof *d->A);
   d->ipiv = malloc((size_t)(cap + 2) * sizeof *d->ipiv);
-  d->old = malloc((size_t)2 * cap * sizeof *d->old);
-  if (!d->du || !d->Vp || !d->A || !d->ipiv || !d->old) return 1;
+  d->old = malloc((size_t)4 * cap * sizeof *d->old);
+  d->Vk = malloc((size_t)2 * nd * cap * sizeof *d->Vk);
+  d->kwr = malloc((size_t)4 * cap * sizeof *d->kwr);
+  if (!d->du || !d->Vp || !d->A || !d->ipiv || !d->old || !d->Vk || !d->kwr) return 1;
+  d->Zk = d->Vk + (size_t)nd * cap;
+  d->kwi = d->kwr + 2 * (size_t)cap;
   double *q = d->du + d->N;
   d->uold = q; q += d->N;
   d->xT = q; q += nd;

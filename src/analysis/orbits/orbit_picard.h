@@ -32,7 +32,9 @@
  * (sol->mult_re, mult_im: p of them, modulus descending; the others are
  * below rho in modulus); orbit_solve takes further SRR steps there until
  * those within np_band of the unit circle move less than np_ritz_tol
- * (the others out to ORBIT_PICARD_BAND less than 100 times it); the
+ * (the others out to ORBIT_PICARD_BAND less than 100 times it), the
+ * values then being those of the block Krylov space of the last two
+ * steps (orbit_subspace_krylov_ritz: the same flows, twice the basis); the
  * arclength
  * corrector's tangent solves the same reduced system with the right-hand
  * side of orbit_shoot.h's bordered tangent system.

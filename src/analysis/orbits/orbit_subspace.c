@@ -199,6 +199,68 @@ done:
   return status;
 }
 
+/* A column that keeps less of its norm than this after the columns before
+ * it are taken out is dropped: its image's error (the flow's, ~1e-9 of
+ * |M~|) would come back divided by what is left.  On S1 at 10 m/s the
+ * Ritz values within 0.1 of the unit circle were the same to 1e-9 with
+ * 1e-5 and 1e-7, and 3e-8 worse with 1e-3. */
+#define ORBIT_SUBSPACE_DROP 1e-5
+
+/* modulus descending; within a complex pair, +im first */
+static int ritz_before(double ra, double ia, double rb, double ib)
+{
+  const double ma = hypot(ra, ia), mb = hypot(rb, ib);
+  if (ma != mb) return ma > mb;
+  return ra == rb && ia > ib;
+}
+
+int orbit_subspace_krylov_ritz(const orbit_subspace *s, const double *Vp, const double *Zp, int pp, double *wr,
+                               double *wi, char *err, size_t errlen)
+{
+  const int nd = s->nd, m0 = pp + s->p;
+  int m = 0, info = 0, lwork = 8 * m0 + 64;
+  double *X = malloc((size_t)nd * (m0 > 0 ? m0 : 1) * sizeof *X), *Y = malloc((size_t)nd * (m0 > 0 ? m0 : 1) * sizeof *Y);
+  double *H = malloc((size_t)(m0 > 0 ? m0 * m0 : 1) * sizeof *H), *work = malloc((size_t)lwork * sizeof *work);
+  if (!X || !Y || !H || !work) { snprintf(err, errlen, "subspace: out of memory"); m = -1; goto done; }
+  memcpy(X, Vp, (size_t)nd * pp * sizeof *X);
+  memcpy(X + (size_t)nd * pp, s->V, (size_t)nd * s->p * sizeof *X);
+  memcpy(Y, Zp, (size_t)nd * pp * sizeof *Y);
+  memcpy(Y + (size_t)nd * pp, s->Z, (size_t)nd * s->p * sizeof *Y);
+  /* an orthonormal basis Q of the union, Y kept as M~ Q (modified
+   * Gram-Schmidt twice, as orbit_subspace_orth) */
+  for (int j = 0; j < m0; j++) {
+    double *x = X + (size_t)j * nd, *y = Y + (size_t)j * nd;
+    const double n0 = sqrt(dot(nd, x, x));
+    for (int pass = 0; pass < 2; pass++)
+      for (int i = 0; i < m; i++) {
+        const double r = dot(nd, X + (size_t)i * nd, x);
+        axpy(nd, -r, X + (size_t)i * nd, x);
+        axpy(nd, -r, Y + (size_t)i * nd, y);
+      }
+    const double n1 = sqrt(dot(nd, x, x));
+    if (!(n1 > ORBIT_SUBSPACE_DROP * n0) || !isfinite(n1)) continue;
+    double *xq = X + (size_t)m * nd, *yq = Y + (size_t)m * nd;
+    for (int i = 0; i < nd; i++) {
+      xq[i] = x[i] / n1;
+      yq[i] = y[i] / n1;
+    }
+    m++;
+  }
+  if (m == 0) goto done;
+  for (int j = 0; j < m; j++)
+    for (int i = 0; i < m; i++) H[(size_t)j * m + i] = dot(nd, X + (size_t)i * nd, Y + (size_t)j * nd);
+  dgeev_("N", "N", &m, H, &m, wr, wi, NULL, &m, NULL, &m, work, &lwork, &info);
+  if (info) { snprintf(err, errlen, "subspace: LAPACK dgeev INFO = %d", info); m = -1; goto done; }
+  for (int a = 1; a < m; a++)
+    for (int j = a; j > 0 && ritz_before(wr[j], wi[j], wr[j - 1], wi[j - 1]); j--) {
+      double t = wr[j]; wr[j] = wr[j - 1]; wr[j - 1] = t;
+      t = wi[j]; wi[j] = wi[j - 1]; wi[j - 1] = t;
+    }
+done:
+  free(X); free(Y); free(H); free(work);
+  return m;
+}
+
 int orbit_subspace_adapt(orbit_subspace *s, double rho, int guard, int pmax)
 {
   int nbig = 0;

@@ -73,6 +73,22 @@ int orbit_subspace_orth(orbit_subspace *s, int with_z);
  * Ritz values, resid.  0, or 1 (LAPACK failed: err). */
 int orbit_subspace_ritz(orbit_subspace *s, char *err, size_t errlen);
 
+/* The Ritz values of M~ on span[Vp, V], from the images [Zp, Z]: Vp (nd x
+ * pp) and Zp = M~ Vp are a step's pairs kept by the caller, V and Z s's
+ * current ones, all at the same orbit and in s's scales.  When V spans
+ * M~ Vp (the next power step), the union is the block Krylov space
+ * span{Vp, M~ Vp}, twice the basis for no flow: its Ritz values near the
+ * unit circle converge in fewer steps than the basis's own (docs/orbits.md,
+ * Newton-Picard: S1 at 10 m/s, the leading pair within 8e-8 of the dense
+ * monodromy after three steps, where the basis's took six for 1.2e-7).
+ * Columns within ORBIT_SUBSPACE_DROP of the span of those before them are
+ * dropped (their images would carry the flows' noise amplified).  wr, wi
+ * (pp + p each at least): modulus descending, a complex pair's positive
+ * imaginary part first.  Returns how many (0 .. pp + p), or -1 (out of
+ * memory, or LAPACK failed: err). */
+int orbit_subspace_krylov_ritz(const orbit_subspace *s, const double *Vp, const double *Zp, int pp, double *wr,
+                               double *wi, char *err, size_t errlen);
+
 /* The p wanted from the Ritz values (module comment): cut now, or grow at
  * the next power step.  Returns the number of Ritz values >= rho. */
 int orbit_subspace_adapt(orbit_subspace *s, double rho, int guard, int pmax);
