@@ -287,6 +287,15 @@ Test(orbit_picard, picard_orbit_and_multipliers_equal_the_dense_ones, .timeout =
               W, sd.T, sp.T, md.amplitude_quarter, mp.amplitude_quarter, dx, cp->o.np_rho, wm, sp.subspace,
               sp.subspace_big, sp.block_flows, sp.newton_iters, sd.newton_iters, fd.trivial_distance,
               fp.trivial_distance);
+  /* accepted at a flow at the full tolerances, not at a block flow of
+   * jac_tol's (the first one's, 100 times looser): a plain flow from the
+   * solution closes within a few ftol (a jac_tol residual would be ~1e-8) */
+  double *xT = malloc(nd * sizeof *xT), res = 0.0;
+  cr_assert_eq(orbit_flow(cp, sp.x, sp.T, W, xT, NULL, NULL, NULL, NULL, err, sizeof err), 0, "%s", err);
+  for (int k = 0; k < nd; k++) res = fmax(res, fabs(xT[k] - sp.x[k]) / cp->scale[k]);
+  free(xT);
+  cr_log_info("the solution's residual from a plain flow: %.2e (ftol %.0e)", res, cp->o.ftol);
+  cr_assert(res < 3.0 * cp->o.ftol, "residual %g from a plain flow, ftol %g", res, cp->o.ftol);
   cr_assert(fabs(sd.T - sp.T) < 1e-8 * sd.T, "period %.12f against %.12f", sp.T, sd.T);
   cr_assert(dx < 1e-6, "state %g apart (scaled)", dx);
   cr_assert(fabs(md.amplitude_quarter - mp.amplitude_quarter) < 1e-7 * md.amplitude_quarter);

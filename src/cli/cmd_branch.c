@@ -69,8 +69,9 @@ static const cli_option branch_opts[] = {
   { "--rtol", "R", CLI_DOUBLE, offsetof(branch_args, o.rtol), CLI_POSITIVE, "IDAS relative tolerance" },
   { "--atol", "A", CLI_DOUBLE, offsetof(branch_args, o.atol), CLI_POSITIVE, "IDAS absolute tolerance" },
   { "--jac-tol", "F", CLI_DOUBLE, offsetof(branch_args, o.jac_tol), CLI_POSITIVE,
-    "the Newton Jacobian's sensitivity flows at F times rtol and atol (default\n"
-    "100; 1: the full tolerances; docs/orbits.md)" },
+    "the Newton Jacobian's sensitivity flows at F times rtol and atol, and\n"
+    "Newton-Picard's block flows far from the solution (default 100; 1: the full\n"
+    "tolerances; docs/orbits.md)" },
   { "--ftol", "F", CLI_DOUBLE, offsetof(branch_args, o.ftol), CLI_POSITIVE, "Newton tolerance" },
   { "--newton", "picard|dense", CLI_STRING, offsetof(branch_args, newton), 0,
     "the corrector: Newton-Picard on the dominant subspace of the monodromy\n"
@@ -281,7 +282,8 @@ static int cmd_branch(int argc, char **argv)
   else printf("hopf_start = %.6f m/s (%s)\n", Wh, a.from);
   printf("unknowns = %d (section state) + period + wind speed\n", c->nd);
   printf("integrator = IDAS, rtol %.3g, atol %.3g; Newton ftol %.3g\n", a.o.rtol, a.o.atol, a.o.ftol);
-  printf("jac_tol = %g (the Newton Jacobian's flow at %g rtol, %g atol)\n", a.o.jac_tol, a.o.jac_tol * a.o.rtol,
+  printf("jac_tol = %g (the Newton Jacobian's flow at %g rtol, %g atol; Newton-Picard: its block flows far from "
+           "the solution)\n", a.o.jac_tol, a.o.jac_tol * a.o.rtol,
          a.o.jac_tol * a.o.atol);
   fflush(stdout);
   branch_result res;

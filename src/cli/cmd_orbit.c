@@ -71,8 +71,9 @@ static const cli_option orbit_opts[] = {
   { "--rtol", "R", CLI_DOUBLE, offsetof(orbit_args, o.rtol), CLI_POSITIVE, "IDAS relative tolerance" },
   { "--atol", "A", CLI_DOUBLE, offsetof(orbit_args, o.atol), CLI_POSITIVE, "IDAS absolute tolerance" },
   { "--jac-tol", "F", CLI_DOUBLE, offsetof(orbit_args, o.jac_tol), CLI_POSITIVE,
-    "the Newton Jacobian's sensitivity flows at F times rtol and atol (default\n"
-    "100; 1: the full tolerances; docs/orbits.md)" },
+    "the Newton Jacobian's sensitivity flows at F times rtol and atol, and\n"
+    "Newton-Picard's block flows far from the solution (default 100; 1: the full\n"
+    "tolerances; docs/orbits.md)" },
   { "--ftol", "F", CLI_DOUBLE, offsetof(orbit_args, o.ftol), CLI_POSITIVE, "Newton tolerance on the shooting residual" },
   { "--max-iters", "N", CLI_INT, offsetof(orbit_args, o.max_iters), 0, "Newton iterations allowed (>= 1)" },
   { "--samples", "N", CLI_INT, offsetof(orbit_args, o.samples), 0, "samples of the period for the measures (>= 8)" },
@@ -192,7 +193,8 @@ static void orbit_print_setup(const orbit_args *a, const orbit_ctx *c)
          : a->o.sens_corrector == ORBIT_SENS_LINEAR ? "one-solve linear corrector"
                                                     : "one-solve linear corrector from 4 sensitivities");
   if (a->segments <= 1 && !orbit_newton_is_krylov(c))
-    printf("jac_tol = %g (the Newton Jacobian's flow at %g rtol, %g atol)\n", a->o.jac_tol, a->o.jac_tol * a->o.rtol,
+    printf("jac_tol = %g (the Newton Jacobian's flow at %g rtol, %g atol; Newton-Picard: its block flows far from "
+           "the solution)\n", a->o.jac_tol, a->o.jac_tol * a->o.rtol,
            a->o.jac_tol * a->o.atol);
   fflush(stdout);
 }

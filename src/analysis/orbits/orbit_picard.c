@@ -142,7 +142,7 @@ static int np_plain(np_data *d)
 /* A block flow at u: the subspace advanced one power step (or grown), its p
  * directions integrated with the state (and d phi / d W with arc), Z, the
  * Rayleigh-Ritz step and the adaptation. */
-static int np_block(np_data *d)
+static int np_block(np_data *d, double tolf)
 {
   orbit_ctx *c = d->c;
   orbit_subspace *sub = d->sub;
@@ -155,7 +155,7 @@ static int np_block(np_data *d)
   for (int j = 0; j < p; j++)
     for (int k = 0; k < nd; k++) d->Vp[(size_t)j * nd + k] = sub->V[(size_t)j * nd + k] * c->scale[k];
   if (orbit_flow_sens(c, d->u, d->u[nd], np_W(d, d->u), d->xT, d->fT, d->F, p, d->Vp, d->MV, d->arc ? d->xW : NULL,
-                      1.0, d->err, sizeof d->err))
+                      tolf, d->err, sizeof d->err))
     return 1;
   /* x'(0) (d->F until np_residual) for the next power step, scaled, unit */
   double fn = 0.0;
@@ -291,6 +291,10 @@ static int np_refresh(const np_data *d, double rate)
   return cb + n_fresh < n_chord;
 }
 
+/* New products for a residual this many times ftol are taken at jac_tol:
+ * the iterate moves by more than their error. */
+#define NP_LOOSE_ABOVE 1e3
+
 /*
  * Chord Newton-Picard from d->u: a block flow where the subspace has no
  * products yet, where an iteration contracted by less than np_contract,
@@ -310,9 +314,13 @@ static int np_iterate(np_data *d, nk_report *rep)
   }
   orbit_subspace *sub = d->sub;
   int want_block = !sub->have_z, at_u = 0, prev_at_u = 0, it = 0, halvings = 0;
+  /* a block flow far from the solution only steers the iterations (as the
+   * dense path's Jacobian): at jac_tol times the tolerances; the solution's
+   * is at the tolerances, and only there is convergence accepted */
+  int loose = want_block, at_full = 0;
   double prev = INFINITY;
   for (;;) {
-    if (want_block ? np_block(d) : np_plain(d)) {
+    if (want_block ? np_block(d, loose ? o->jac_tol : 1.0) : np_plain(d)) {
       if (it == 0 || halvings >= 4) { snprintf(rep->why, sizeof rep->why, "%.380s", d->err); return 1; }
       /* the flow failed off the orbit: half the last correction */
       halvings++;
@@ -320,6 +328,8 @@ static int np_iterate(np_data *d, nk_report *rep)
       continue;
     }
     at_u = want_block;
+    at_full = want_block && !loose;
+    loose = 0;
     np_residual(d);
     rep->fnorm = d->norm;
     NP_TRACE("np: it %d %s p %d norm %.3e |mu_p| %.3f resid %.2e W %.6g\n", it, at_u ? "block" : "plain",
@@ -332,7 +342,7 @@ static int np_iterate(np_data *d, nk_report *rep)
       continue;
     }
     if (d->norm <= o->ftol) {
-      if (at_u) return 0;
+      if (at_full) return 0;
       want_block = 1;       /* the solution's products */
       continue;
     }
@@ -341,6 +351,7 @@ static int np_iterate(np_data *d, nk_report *rep)
     if (it == 0 && d->residual0 == 0.0) d->residual0 = d->norm;
     if (!at_u && it > 0 && np_refresh(d, rate)) {
       want_block = 1;       /* the chord has gone stale: new products here */
+      loose = d->norm > NP_LOOSE_ABOVE * o->ftol;
       continue;
     }
     if (it >= o->max_iters || !isfinite(d->norm)) {
@@ -390,7 +401,7 @@ static int np_refine(np_data *d)
     const int keep = !memcmp(sub->sigma, d->c->scale, (size_t)nd * sizeof *d->c->scale);
     memcpy(d->Vk, sub->V, (size_t)nd * p0 * sizeof *d->Vk);
     memcpy(d->Zk, sub->Z, (size_t)nd * p0 * sizeof *d->Zk);
-    if (np_block(d)) return 1;
+    if (np_block(d, 1.0)) return 1;
     d->nk = keep ? orbit_subspace_krylov_ritz(sub, d->Vk, d->Zk, p0, d->kwr, d->kwi, d->err, sizeof d->err) : 0;
     if (d->nk < 0) return 1;
     const double *wr = d->nk > 0 ? d->kwr : sub->wr, *wi = d->nk > 0 ? d->kwi : sub->wi;

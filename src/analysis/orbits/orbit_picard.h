@@ -26,7 +26,11 @@
  * iterations after it (the flows' CPU costs measured as they run), when
  * the contraction is above np_contract, or when the next iterate is
  * expected to be the solution (the block flow there is the one the
- * multipliers need anyway).  Every flow is at the full tolerances.
+ * multipliers need anyway).  The block flows that only steer the
+ * iterations (the first, and new products while the residual is above
+ * 1e3 ftol) are at jac_tol times the tolerances, as the dense path's
+ * Jacobian; every other flow is at the full tolerances, and convergence is
+ * accepted only at a block flow at them.
  *
  * At the solution: the multipliers are the Ritz values of the subspace
  * (sol->mult_re, mult_im: p of them, modulus descending; the others are
