@@ -203,7 +203,7 @@ done:
  * it are taken out is dropped: its image's error (the flow's, ~1e-9 of
  * |M~|) would come back divided by what is left.  On S1 at 10 m/s the
  * Ritz values within 0.1 of the unit circle were the same to 1e-9 with
- * 1e-5 and 1e-7, and 3e-8 worse with 1e-3. */
+ * 1e-5 and 1e-7, and up to 2e-6 apart with 1e-3 (fewer columns kept). */
 #define ORBIT_SUBSPACE_DROP 1e-5
 
 /* modulus descending; within a complex pair, +im first */
