@@ -120,6 +120,15 @@ static double *known_test_matrix(void)
   return M;
 }
 
+/* Its 8 dominant eigenvalues, modulus descending, +im first in a pair. */
+static void known_dominant(double *re, double *im)
+{
+  const double r[8] = { 1.0, 0.97 * cos(0.3), 0.97 * cos(0.3), 0.9, -0.85, 0.7 * cos(1.0), 0.7 * cos(1.0), 0.55 };
+  const double i8[8] = { 0.0, 0.97 * sin(0.3), -0.97 * sin(0.3), 0.0, 0.0, 0.7 * sin(1.0), -0.7 * sin(1.0), 0.0 };
+  memcpy(re, r, sizeof r);
+  memcpy(im, i8, sizeof i8);
+}
+
 Test(orbit_picard, subspace_iteration_on_a_known_matrix)
 {
   enum { N = KNOWN_N };
@@ -136,9 +145,8 @@ Test(orbit_picard, subspace_iteration_on_a_known_matrix)
     cr_assert_eq(orbit_subspace_ritz(s, err, sizeof err), 0, "%s", err);
     orbit_subspace_adapt(s, 0.5, 3, N);
   }
-  /* the dominant eigenvalues, modulus descending: 1, 0.97 (pair), 0.9, -0.85, 0.7 (pair), 0.55 */
-  const double want_re[] = { 1.0, 0.97 * cos(0.3), 0.97 * cos(0.3), 0.9, -0.85, 0.7 * cos(1.0), 0.7 * cos(1.0), 0.55 };
-  const double want_im[] = { 0.0, 0.97 * sin(0.3), -0.97 * sin(0.3), 0.0, 0.0, 0.7 * sin(1.0), -0.7 * sin(1.0), 0.0 };
+  double want_re[8], want_im[8];
+  known_dominant(want_re, want_im);
   double worst = 0.0;
   for (int i = 0; i < 8; i++) worst = fmax(worst, hypot(s->wr[i] - want_re[i], s->wi[i] - want_im[i]));
   cr_log_info("p = %d, the 8 dominant Ritz values within %.2e, resid %.2e, |mu_p| %.3f", s->p, worst, s->resid,
@@ -176,8 +184,8 @@ Test(orbit_picard, krylov_values_of_two_steps_beat_the_basis)
   orbit_subspace *s = orbit_subspace_new(N, P, ones);
   cr_assert_not_null(s);
   s->grow = P;
-  const double want_re[] = { 1.0, 0.97 * cos(0.3), 0.97 * cos(0.3), 0.9, -0.85, 0.7 * cos(1.0), 0.7 * cos(1.0), 0.55 };
-  const double want_im[] = { 0.0, 0.97 * sin(0.3), -0.97 * sin(0.3), 0.0, 0.0, 0.7 * sin(1.0), -0.7 * sin(1.0), 0.0 };
+  double want_re[8], want_im[8];
+  known_dominant(want_re, want_im);
   char err[256];
   double eb = 0.0, ek = 0.0;
   int pp = 0;

@@ -393,10 +393,8 @@ static int np_refine(np_data *d)
   for (int k = 0; k < o->np_srr_max; k++) {
     const int p0 = sub->p;
     const int nold = d->nk > 0 ? d->nk : p0;
-    for (int i = 0; i < nold; i++) {
-      old[2 * i] = d->nk > 0 ? d->kwr[i] : sub->wr[i];
-      old[2 * i + 1] = d->nk > 0 ? d->kwi[i] : sub->wi[i];
-    }
+    const double *owr = d->nk > 0 ? d->kwr : sub->wr, *owi = d->nk > 0 ? d->kwi : sub->wi;
+    for (int i = 0; i < nold; i++) { old[2 * i] = owr[i]; old[2 * i + 1] = owi[i]; }
     /* the step's pairs, in the scales the block flow keeps (the solution's) */
     const int keep = !memcmp(sub->sigma, d->c->scale, (size_t)nd * sizeof *d->c->scale);
     memcpy(d->Vk, sub->V, (size_t)nd * p0 * sizeof *d->Vk);

@@ -61,32 +61,41 @@ static void axpy(int n, double a, const double *x, double *y)
   for (int i = 0; i < n; i++) y[i] += a * x[i];
 }
 
-int orbit_subspace_orth(orbit_subspace *s, int with_z)
+/* Columns 0..p-1 of V orthonormalized by modified Gram-Schmidt, twice, the
+ * same column operations on Z (NULL: none), so that Z = M~ V stays true;
+ * a column left with less than drop of its norm is dropped.  Returns the
+ * columns kept, now the first ones. */
+static int orth_pairs(int nd, int p, double *V, double *Z, double drop)
 {
-  const int nd = s->nd;
   int q = 0;                /* columns kept so far */
-  for (int j = 0; j < s->p; j++) {
-    double *v = s->V + (size_t)j * nd, *z = s->Z + (size_t)j * nd;
+  for (int j = 0; j < p; j++) {
+    double *v = V + (size_t)j * nd, *z = Z ? Z + (size_t)j * nd : NULL;
     const double n0 = sqrt(dot(nd, v, v));
     for (int pass = 0; pass < 2; pass++)
       for (int i = 0; i < q; i++) {
-        const double *vi = s->V + (size_t)i * nd;
+        const double *vi = V + (size_t)i * nd;
         const double r = dot(nd, vi, v);
         axpy(nd, -r, vi, v);
-        if (with_z) axpy(nd, -r, s->Z + (size_t)i * nd, z);
+        if (z) axpy(nd, -r, Z + (size_t)i * nd, z);
       }
     const double n1 = sqrt(dot(nd, v, v));
-    if (!(n1 > 1e-10 * n0) || !isfinite(n1)) continue;   /* dependent: dropped */
-    double *vq = s->V + (size_t)q * nd, *zq = s->Z + (size_t)q * nd;
+    if (!(n1 > drop * n0) || !isfinite(n1)) continue;   /* dependent: dropped */
+    double *vq = V + (size_t)q * nd;
     for (int i = 0; i < nd; i++) vq[i] = v[i] / n1;
-    if (with_z)
+    if (z) {
+      double *zq = Z + (size_t)q * nd;
       for (int i = 0; i < nd; i++) zq[i] = z[i] / n1;
+    }
     q++;
   }
-  s->p = q;
   return q;
 }
 
+int orbit_subspace_orth(orbit_subspace *s, int with_z)
+{
+  s->p = orth_pairs(s->nd, s->p, s->V, with_z ? s->Z : NULL, 1e-10);
+  return s->p;
+}
 
 /* The modulus of the eigenvalue(s) of the block of R at k (1 or 2 rows). */
 static int block_size(const double *R, int ld, int p, int k)
@@ -226,26 +235,8 @@ int orbit_subspace_krylov_ritz(const orbit_subspace *s, const double *Vp, const 
   memcpy(X + (size_t)nd * pp, s->V, (size_t)nd * s->p * sizeof *X);
   memcpy(Y, Zp, (size_t)nd * pp * sizeof *Y);
   memcpy(Y + (size_t)nd * pp, s->Z, (size_t)nd * s->p * sizeof *Y);
-  /* an orthonormal basis Q of the union, Y kept as M~ Q (modified
-   * Gram-Schmidt twice, as orbit_subspace_orth) */
-  for (int j = 0; j < m0; j++) {
-    double *x = X + (size_t)j * nd, *y = Y + (size_t)j * nd;
-    const double n0 = sqrt(dot(nd, x, x));
-    for (int pass = 0; pass < 2; pass++)
-      for (int i = 0; i < m; i++) {
-        const double r = dot(nd, X + (size_t)i * nd, x);
-        axpy(nd, -r, X + (size_t)i * nd, x);
-        axpy(nd, -r, Y + (size_t)i * nd, y);
-      }
-    const double n1 = sqrt(dot(nd, x, x));
-    if (!(n1 > ORBIT_SUBSPACE_DROP * n0) || !isfinite(n1)) continue;
-    double *xq = X + (size_t)m * nd, *yq = Y + (size_t)m * nd;
-    for (int i = 0; i < nd; i++) {
-      xq[i] = x[i] / n1;
-      yq[i] = y[i] / n1;
-    }
-    m++;
-  }
+  /* an orthonormal basis Q of the union, Y kept as M~ Q */
+  m = orth_pairs(nd, m0, X, Y, ORBIT_SUBSPACE_DROP);
   if (m == 0) goto done;
   for (int j = 0; j < m; j++)
     for (int i = 0; i < m; i++) H[(size_t)j * m + i] = dot(nd, X + (size_t)i * nd, Y + (size_t)j * nd);

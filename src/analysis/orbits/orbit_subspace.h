@@ -79,8 +79,9 @@ int orbit_subspace_ritz(orbit_subspace *s, char *err, size_t errlen);
  * M~ Vp (the next power step), the union is the block Krylov space
  * span{Vp, M~ Vp}, twice the basis for no flow: its Ritz values near the
  * unit circle converge in fewer steps than the basis's own (docs/orbits.md,
- * Newton-Picard: S1 at 10 m/s, the leading pair within 8e-8 of the dense
- * monodromy after three steps, where the basis's took six for 1.2e-7).
+ * Newton-Picard: S1 at 10 m/s, the leading pair's modulus within 8e-8 of
+ * the dense monodromy's after three steps, where the basis's took six for
+ * 1.2e-7).
  * Columns within ORBIT_SUBSPACE_DROP of the span of those before them are
  * dropped (their images would carry the flows' noise amplified).  wr, wi
  * (pp + p each at least): modulus descending, a complex pair's positive
